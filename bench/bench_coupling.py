@@ -2,9 +2,11 @@
 """Benchmark of the coupling (not a test): on the contraction mesh, the same number of CFD steps of
 
     A  the stock pimpleFoam (liquid only)
-    B  couplingFoam, two-way, 120 particles (the paper's two layers)
+    B  couplingFoam, two-way, 120 particles (the paper's two layers); also one-way (B1: the liquid does not
+       feel the particles, the machinery of the coupling alone)
     C  couplingFoam, two-way, 10,000 particles (a lattice filling the upstream pipe)
-    D  LIGGGHTS alone (the packaged `liggghts` binary) on C's particles for the same DEM steps
+    D  LIGGGHTS alone (the packaged `liggghts` binary) on C's particles for the same DEM steps (its own loop
+       time, the median of three runs: a 0.5 s loop varies by +-20 % from run to run here)
 
 measured side by side in one run; prints B/A, C/A and DEM-part(C)/D (targets: <= 1.10, <= 1.5, <= 1.2).
 
@@ -17,6 +19,7 @@ import argparse
 import json
 import math
 import shutil
+import statistics
 import subprocess
 import sys
 import time
@@ -99,6 +102,9 @@ def main() -> int:
     # B: the paper's two layers
     b = member("coupled-120")
     results["coupled_120"] = timed(lambda: run_coupled(case, b))
+    b1 = member("coupled-120-oneWay")
+    run_foam("foamDictionary", b1 / "CFD", ["constant/couplingProperties", "-entry", "couplingMode", "-set", "oneWay"])
+    results["coupled_120_oneWay"] = timed(lambda: run_coupled(case, b1))
     # C: 10,000 particles
     c = member("coupled-10k")
     particles = lattice_particles(args.particles, case.geometry.D1, case.dem.particles.d, 0.02,
@@ -114,18 +120,24 @@ def main() -> int:
     (dem / "in.bench").write_text(f"include in.dem\nrun {n_dem}\n")
     liggghts = shutil.which("liggghts")
     cmd = [liggghts, "-in", "in.bench", "-screen", "log.bench.screen", "-log", "log.bench"]
-    results["liggghts_alone_10k_process"] = timed(lambda: subprocess.run(cmd, cwd=dem, check=True, env=foam_env(),
-                                                                         stdout=subprocess.DEVNULL))
-    # the run's own loop time (without start-up and reading the STLs), as tDEM counts only the runs
-    loops = [float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
-             if line.startswith("Loop time of")]
-    results["liggghts_alone_10k"] = sum(loops)
+    process_s: list[float] = []
+    loop_s: list[float] = []
+    for _ in range(3):
+        process_s.append(timed(lambda: subprocess.run(cmd, cwd=dem, check=True, env=foam_env(),
+                                                      stdout=subprocess.DEVNULL)))
+        # the run's own loop time (without start-up and reading the STLs), as tDEM counts only the runs
+        loop_s.append(sum(float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
+                          if line.startswith("Loop time of")))
+    results["liggghts_alone_10k_process"] = statistics.median(process_s)
+    results["liggghts_alone_10k"] = statistics.median(loop_s)
 
     report = {
         "preset": args.preset, "cells": cells, "cfd_steps": args.steps, "dem_steps": n_dem,
         "particles": {"B": 120, "C": len(particles)}, "wall_time_s": results,
+        "liggghts_alone_10k_loop_runs_s": loop_s,
         "split_s": {"B": split_b, "C": split_c},
         "ratio_B_over_A": results["coupled_120"] / results["pimpleFoam"],
+        "ratio_B1_oneWay_over_A": results["coupled_120_oneWay"] / results["pimpleFoam"],
         "ratio_C_over_A": results["coupled_10k"] / results["pimpleFoam"],
         "ratio_DEM_C_over_liggghts": split_c["tDEM"] / results["liggghts_alone_10k"],
     }

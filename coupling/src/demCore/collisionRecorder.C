@@ -47,31 +47,76 @@ CollisionRecorder::CollisionRecorder(LAMMPS_NS::LAMMPS* lmp, const RecorderSetti
 }
 
 
-static long long binKey(const double* x, double h)
+namespace
 {
-    const long long ix = static_cast<long long>(std::floor(x[0]/h)) + (1LL << 20);
-    const long long iy = static_cast<long long>(std::floor(x[1]/h)) + (1LL << 20);
-    const long long iz = static_cast<long long>(std::floor(x[2]/h)) + (1LL << 20);
-    return (ix << 42) | (iy << 21) | iz;
+
+long long binKey(long long ix, long long iy, long long iz)
+{
+    constexpr long long offset = 1LL << 20;
+    return ((ix + offset) << 42) | ((iy + offset) << 21) | (iz + offset);
+}
+
+} // End anonymous namespace
+
+
+bool CollisionRecorder::isOpen(const double* slots)
+{
+    for (int s = 0; s < maxOpen; ++s)
+    {
+        if (slots[s*Slot::size + Slot::partner] > 0.5) return true;
+    }
+    return false;
 }
 
 
-void CollisionRecorder::buildIndex()
+bool CollisionRecorder::inReach(int i, double margin) const
+{
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+    return settings_.collisionDistance < 0
+        || distanceToTarget(settings_, atom.x[i]) <= settings_.collisionDistance + 2*atom.radius[i] + margin;
+}
+
+
+void CollisionRecorder::buildIndex(double drift)
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
     const int nAll = atom.nlocal + atom.nghost;
     double rMax = 0;
     for (int i = 0; i < nAll; ++i) rMax = std::max(rMax, atom.radius[i]);
-    binSize_ = rMax > 0 ? 2.0*rMax : 1.0;
+    // two atoms in contact now were at most 2 rMax + 2 drift apart when the
+    // bins were filled: they sit in neighbouring bins of that size
+    binSize_ = rMax > 0 ? 2.0*(rMax + drift) : 1.0;
 
     tagToIndex_.clear();
     bins_.clear();
+    binOf_.resize(std::size_t(nAll));
     for (int i = 0; i < nAll; ++i)
     {
         // local atoms first: a ghost image never hides the owned copy
         tagToIndex_.emplace(atom.tag[i], i);
-        bins_[binKey(atom.x[i], binSize_)].push_back(i);
+        auto& c = binOf_[std::size_t(i)];
+        for (int d = 0; d < 3; ++d) c[d] = static_cast<long long>(std::floor(atom.x[i][d]/binSize_));
+        bins_[binKey(c[0], c[1], c[2])].push_back(i);
     }
+}
+
+
+void CollisionRecorder::refresh()
+{
+    // Indices, bins and the candidate superset are rebuilt when LIGGGHTS
+    // re-neighboured, and every step when the drift is not bounded
+    const double drift = maxDrift();
+    const AtomOrder order = atomOrder();
+    if (drift >= 0 && order == order_) return;
+    order_ = order;
+
+    double** st = stateArray(stateId);
+    candidates_.clear();
+    for (int i = 0; i < lmp_->atom->nlocal; ++i)
+    {
+        if (isOpen(st[i]) || inReach(i, std::max(drift, 0.0))) candidates_.push_back(i);
+    }
+    if (!candidates_.empty()) buildIndex(std::max(drift, 0.0));
 }
 
 
@@ -79,21 +124,20 @@ void CollisionRecorder::partnersOf(int i, std::vector<int>& js) const
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
     js.clear();
-    const double h = binSize_;
+    const auto& c = binOf_[std::size_t(i)];
     const double* xi0 = atom.x[i];
     for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
     for (int dz = -1; dz <= 1; ++dz)
     {
-        const double probe[3] = {xi0[0] + dx*h, xi0[1] + dy*h, xi0[2] + dz*h};
-        const auto bin = bins_.find(binKey(probe, h));
+        const auto bin = bins_.find(binKey(c[0] + dx, c[1] + dy, c[2] + dz));
         if (bin == bins_.end()) continue;
         for (const int j : bin->second)
         {
             if (atom.tag[j] <= atom.tag[i]) continue;
             const Vec3 d = sub(toVec(atom.x[j]), toVec(xi0));
             const double rs = atom.radius[i] + atom.radius[j];
-            if (dot(d, d) < rs*rs && std::find(js.begin(), js.end(), j) == js.end())
+            if (dot(d, d) < rs*rs)
             {
                 // one entry per partner id (periodic images are not expected here)
                 bool seen = false;
@@ -108,28 +152,20 @@ void CollisionRecorder::partnersOf(int i, std::vector<int>& js) const
 void CollisionRecorder::evaluate(long step)
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
-    const int nLocal = atom.nlocal;
+    refresh();
     double** st = stateArray(stateId);
     const bool everywhere = settings_.collisionDistance < 0;
 
     // Candidates: particles with open contacts or within reach of the region
-    std::vector<int> candidates;
-    for (int i = 0; i < nLocal; ++i)
+    // (the exact test, on the superset kept since the last re-neighbouring)
+    std::vector<int>& candidates = candidatesNow_;
+    candidates.clear();
+    for (const int i : candidates_)
     {
-        bool open = false;
-        for (int s = 0; s < maxOpen && !open; ++s) open = st[i][s*Slot::size + Slot::partner] > 0.5;
-        if
-        (
-            open || everywhere
-         || distanceToTarget(settings_, atom.x[i]) <= settings_.collisionDistance + 2*atom.radius[i]
-        )
-        {
-            candidates.push_back(i);
-        }
+        if (isOpen(st[i]) || inReach(i, 0.0)) candidates.push_back(i);
     }
     if (candidates.empty()) return;
 
-    buildIndex();
     std::vector<int> js;
     for (const int i : candidates)
     {
@@ -255,7 +291,8 @@ long CollisionRecorder::finish(MPI_Comm comm, long step)
     {
         for (int s = 0; s < maxOpen; ++s) anyOpen = anyOpen || st[i][s*Slot::size + Slot::partner] > 0.5;
     }
-    if (anyOpen) buildIndex();
+    if (anyOpen) buildIndex(0.0);
+    order_ = AtomOrder();  // the index now has drift-free bins
     for (int i = 0; i < atom.nlocal && anyOpen; ++i)
     {
         for (int s = 0; s < maxOpen; ++s)

@@ -30,6 +30,7 @@ Description
 #ifndef demCore_collisionRecorder_H
 #define demCore_collisionRecorder_H
 
+#include <array>
 #include <unordered_map>
 #include <vector>
 
@@ -65,12 +66,21 @@ private:
     EventTable table_;
     long dropped_ = 0;
 
-    // Per-step index of local + ghost atoms
+    // Index of local + ghost atoms (tag -> index, spatial bins) and the local
+    // atoms that can take part in a recorded contact before the next
+    // re-neighbouring: kept from one neighbour-list build to the next
+    AtomOrder order_;
     std::unordered_map<int, int> tagToIndex_;
     std::unordered_map<long long, std::vector<int>> bins_;
+    std::vector<std::array<long long, 3>> binOf_;
     double binSize_ = 0;
+    std::vector<int> candidates_;
+    std::vector<int> candidatesNow_;
 
-    void buildIndex();
+    static bool isOpen(const double* slots);
+    bool inReach(int i, double margin) const;
+    void buildIndex(double drift);
+    void refresh();
     void partnersOf(int i, std::vector<int>& js) const;
     void emit(EventTable& out, int i, int j, long step, const double* slot, bool complete) const;
 };

@@ -89,6 +89,21 @@ void ImpactRecorder::evaluate(long step)
 {
     const int nLocal = lmp_->atom->nlocal;
     double** st = stateArray(stateId);
+
+    // Which particles have an open impact, per wall: read from the migrating
+    // state only when LIGGGHTS re-ordered the atoms, so that a step touches
+    // the state of the particles whose contact starts or ends alone
+    const AtomOrder order = atomOrder();
+    if (!(order == order_))
+    {
+        order_ = order;
+        open_.assign(meshes_.size(), std::vector<char>(std::size_t(nLocal), 0));
+        for (std::size_t k = 0; k < meshes_.size(); ++k)
+        {
+            for (int i = 0; i < nLocal; ++i) open_[k][i] = st[i][k*Slot::size + Slot::active] > 0.5;
+        }
+    }
+
     for (std::size_t k = 0; k < meshes_.size(); ++k)
     {
         LAMMPS_NS::FixContactHistoryMesh* history = meshes_[k]->contactHistory();
@@ -100,20 +115,22 @@ void ImpactRecorder::evaluate(long step)
               + " has no contact history (needs wall/gran ... tangential history)"
             );
         }
+        std::vector<char>& open = open_[k];
         for (int i = 0; i < nLocal; ++i)
         {
-            double* slot = st[i] + k*Slot::size;
             const bool touching = history->n_partner(i) > 0;
-            const bool open = slot[Slot::active] > 0.5;
-            if (touching && !open)
+            if (touching == bool(open[i])) continue;
+            double* slot = st[i] + k*Slot::size;
+            if (touching)
             {
                 onset(i, int(k), step, slot);
             }
-            else if (!touching && open)
+            else
             {
                 emit(table_, i, int(k), step, slot, true);
                 for (int s = 0; s < Slot::size; ++s) slot[s] = 0;
             }
+            open[i] = touching;
         }
     }
 }

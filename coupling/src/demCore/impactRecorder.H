@@ -69,6 +69,10 @@ private:
     std::vector<LAMMPS_NS::FixMeshSurface*> meshes_;
     EventTable table_;
 
+    // Open-impact flags per wall and local particle, valid for order_
+    AtomOrder order_;
+    std::vector<std::vector<char>> open_;
+
     void findMeshes();
     void onset(int i, int mesh, long step, double* slot) const;
     void emit(EventTable& out, int i, int mesh, long step, const double* slot, bool complete) const;

@@ -15,6 +15,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "fix.h"
+#include "fix_neighlist_mesh.h"
 #include "update.h"
 
 namespace demCore
@@ -37,6 +38,33 @@ bool hasCouplingFix(LAMMPS_NS::LAMMPS* lmp)
     }
     return false;
 }
+
+//- Read/write access to FixNeighlistMesh's triangle-bin cache stamp
+//  (a protected member; naming it through a derived class is legal C++)
+struct NeighlistMeshAccess : LAMMPS_NS::FixNeighlistMesh
+{
+    static LAMMPS_NS::bigint LAMMPS_NS::FixNeighlistMesh::* lastBinUpdate()
+    {
+        return &NeighlistMeshAccess::last_bin_update;
+    }
+};
+
+
+//- The wall meshes' neighbour lists
+std::vector<LAMMPS_NS::FixNeighlistMesh*> meshNeighbourLists(LAMMPS_NS::LAMMPS* lmp)
+{
+    std::vector<LAMMPS_NS::FixNeighlistMesh*> lists;
+    const LAMMPS_NS::Modify& modify = *lmp->modify;
+    for (int i = 0; i < modify.nfix; ++i)
+    {
+        if (std::strcmp(modify.fix[i]->style, "neighlist/mesh") == 0)
+        {
+            lists.push_back(static_cast<LAMMPS_NS::FixNeighlistMesh*>(modify.fix[i]));
+        }
+    }
+    return lists;
+}
+
 
 std::string quoted(const std::string& value)
 {
@@ -120,14 +148,22 @@ void LiggghtsEngine::run(long nSteps)
     {
         throw std::runtime_error("demCore: run(" + std::to_string(nSteps) + "): steps must be >= 0");
     }
-    if (!hasRun_)
+    command("run " + std::to_string(nSteps) + (hasRun_ ? " pre no post no" : ""));
+    hasRun_ = true;
+
+    // FixNeighlistMesh::post_run (called at the end of every run, also with
+    // "post no") marks the triangle-to-bin cache of every wall mesh stale,
+    // and rebuilding it at the next re-neighbouring costs as much as tens of
+    // DEM steps (4,224 wall triangles), once per coupling interval. Between
+    // the intervals nothing the cache depends on changes: the fix re-checks
+    // skin and cut-off itself, and the neighbour bins are only set up again
+    // at a set-up or a re-neighbouring, which regenerates the cache in the
+    // same step. So at the end of a run the cache is current, and it is
+    // stamped with this step instead of "stale".
+    const LAMMPS_NS::bigint now = lammps(lmp_)->update->ntimestep;
+    for (LAMMPS_NS::FixNeighlistMesh* list : meshNeighbourLists(lammps(lmp_)))
     {
-        command("run " + std::to_string(nSteps));
-        hasRun_ = true;
-    }
-    else
-    {
-        command("run " + std::to_string(nSteps) + " pre no post no");
+        list->*NeighlistMeshAccess::lastBinUpdate() = now;
     }
 }
 

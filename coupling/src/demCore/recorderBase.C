@@ -8,6 +8,7 @@
 #include "update.h"
 #include "modify.h"
 #include "fix.h"
+#include "neighbor.h"
 
 namespace demCore
 {
@@ -36,6 +37,20 @@ double** RecorderBase::stateArray(const std::string& id) const
         throw std::runtime_error("demCore: per-particle state fix " + id + " is missing");
     }
     return lmp_->modify->fix[ifix]->array_atom;
+}
+
+
+RecorderBase::AtomOrder RecorderBase::atomOrder() const
+{
+    const LAMMPS_NS::Neighbor& n = *lmp_->neighbor;
+    return {long(n.lastcall), long(n.ncalls), lmp_->atom->nlocal, lmp_->atom->nghost};
+}
+
+
+double RecorderBase::maxDrift() const
+{
+    const LAMMPS_NS::Neighbor& n = *lmp_->neighbor;
+    return n.dist_check == 1 && n.every == 1 && n.delay == 0 ? 0.5*n.skin : -1.0;
 }
 
 

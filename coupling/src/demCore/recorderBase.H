@@ -45,8 +45,33 @@ public:
 
 protected:
 
+    //- When LIGGGHTS last re-built its neighbour lists: local and ghost atom
+    //  indices (and the ghosts themselves) only change then, so caches of
+    //  atom indices stay valid for as long as the stamp does
+    struct AtomOrder
+    {
+        long lastBuild = -1;
+        long builds = -1;
+        int nLocal = -1;
+        int nGhost = -1;
+
+        bool operator==(const AtomOrder& o) const
+        {
+            return lastBuild == o.lastBuild && builds == o.builds && nLocal == o.nLocal && nGhost == o.nGhost;
+        }
+    };
+
     LAMMPS_NS::LAMMPS* lmp_;
     RecorderSettings settings_;
+
+    //- The current atom order stamp
+    AtomOrder atomOrder() const;
+
+    //- How far an atom can have moved since the last neighbour-list build:
+    //  half the skin under LIGGGHTS' displacement check (neigh_modify
+    //  check yes every 1 delay 0, the toolkit's inputs); -1 (unbounded)
+    //  under any other neighbour settings
+    double maxDrift() const;
 
     //- Define a fix property/atom holding nValues zeros per particle
     //  (migrating, not communicated to ghosts)

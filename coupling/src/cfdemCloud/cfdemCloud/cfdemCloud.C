@@ -72,7 +72,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
     exchange_(nullptr),
     voidFraction_(voidFractionModel::New(properties_, mesh_)),
     drag_(dragModel::New(properties_)),
-    search_(mesh_),
+    search_(properties_, mesh_),
     nDemSteps_(0),
     alpha_
     (

@@ -47,7 +47,7 @@ SourceFiles
 #include "fvCFD.H"
 #include "IOdictionary.H"
 #include "Enum.H"
-#include "meshSearch.H"
+#include "cellLocator.H"
 #include "OFstream.H"
 
 #include "dataExchange.H"
@@ -83,7 +83,7 @@ private:
         autoPtr<voidFractionModel> voidFraction_;
         autoPtr<dragModel> drag_;
 
-        meshSearch search_;
+        cellLocator search_;
 
         //- DEM steps per coupling interval
         label nDemSteps_;

@@ -26,7 +26,7 @@ void Foam::voidFractionModels::centre::particleVolume
     const scalarField& r,
     const labelList& cells,
     const boolList& owned,
-    const meshSearch&,
+    const cellLocator&,
     scalarField& Vcell
 ) const
 {

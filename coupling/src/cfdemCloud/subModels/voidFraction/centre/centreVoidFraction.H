@@ -38,7 +38,7 @@ public:
         const scalarField& r,
         const labelList& cells,
         const boolList& owned,
-        const meshSearch& search,
+        const cellLocator& search,
         scalarField& Vcell
     ) const;
 };

@@ -67,7 +67,7 @@ void Foam::voidFractionModels::divided::particleVolume
     const scalarField& r,
     const labelList& cells,
     const boolList& owned,
-    const meshSearch& search,
+    const cellLocator& search,
     scalarField& Vcell
 ) const
 {

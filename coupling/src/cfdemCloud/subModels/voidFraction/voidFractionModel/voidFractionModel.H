@@ -27,7 +27,7 @@ Description
 
 #include "fvMesh.H"
 #include "volFields.H"
-#include "meshSearch.H"
+#include "cellLocator.H"
 #include "runTimeSelectionTables.H"
 
 namespace Foam
@@ -96,7 +96,7 @@ public:
             const scalarField& r,
             const labelList& cells,
             const boolList& owned,
-            const meshSearch& search,
+            const cellLocator& search,
             scalarField& Vcell
         ) const = 0;
 
