@@ -157,6 +157,7 @@ class Case:
     flow: Flow
     np: int = 1
     dem_np: int = 1
+    flow_cache: str = ""              # shared steady flows (flowcache.py), relative to the run directory
     coupling: Coupling = field(default_factory=Coupling)
     dem: "DemSpec | None" = None
     raw: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
@@ -340,9 +341,13 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
         turbulence_intensity=fl.number("turbulence_intensity", Flow.turbulence_intensity, lo=0.0, hi=1.0),
     )
 
-    r = _Section(source, "run", _table(raw, "run", source), {"np", "dem_np"})
+    r = _Section(source, "run", _table(raw, "run", source), {"np", "dem_np", "flow_cache"})
     nprocs = r.integer("np", 1, lo=1, hi=4096)
     dem_np = r.integer("dem_np", nprocs, lo=1, hi=4096)   # DEM ranks of a twoWayFiles run
+    flow_cache = r.table.get("flow_cache", "")
+    if not isinstance(flow_cache, str):
+        raise CaseError(f"{source}: run.flow_cache = {flow_cache!r} must be a directory path (a string; "
+                        "\"\" for none)")
 
     c = _Section(source, "coupling", _table(raw, "coupling", source), {"mode", "drag", "void_fraction", "exchange"})
     coupling = Coupling(mode=c.choice("mode", Coupling.mode, COUPLING_MODES),
@@ -356,7 +361,7 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
     from .demconfig import parse_dem
     dem = parse_dem(raw, source, geometry)
     return Case(name=name, source=source, geometry=geometry, mesh=mesh, stl=stl, fluid=fluid, flow=flow, np=nprocs,
-                dem_np=dem_np, coupling=coupling, dem=dem, raw=dict(raw))
+                dem_np=dem_np, flow_cache=flow_cache, coupling=coupling, dem=dem, raw=dict(raw))
 
 
 def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:

@@ -110,6 +110,19 @@ def resume_time(case: Case, run_dir: Path) -> str | None:
     return None
 
 
+def reached_end(case: Case, t: str) -> bool:
+    """True if the write at t is the run's end time."""
+    values = coupled_values(case)
+    return float(t) >= float(values["end_time"]) - 0.5 * float(values["cfd_dt"])
+
+
+def tables_final(run_dir: Path, t: str) -> bool:
+    """True if every event table was written after the DEM restart of the write at t (the run's finish)."""
+    post, restart = run_dir / "DEM" / "post", run_dir / "DEM" / "restart" / f"liggghts.restart.{t}"
+    tables = [post / f"{name}.csv" for name in TABLES]
+    return all(f.is_file() and f.stat().st_mtime >= restart.stat().st_mtime for f in tables)
+
+
 def prepare_resume(case: Case, run_dir: Path, t: str) -> None:
     """Drop writes after t, render the DEM input from the restart, keep the tables recorded up to t."""
     cfd, dem = run_dir / "CFD", run_dir / "DEM"
@@ -163,6 +176,13 @@ def run_coupled(case: Case, run_dir: Path) -> dict:
     run_dir = Path(run_dir)
     cfd, dem = run_dir / "CFD", run_dir / "DEM"
     t = resume_time(case, run_dir)
+    if t is not None and reached_end(case, t):
+        if tables_final(run_dir, t):
+            summary = coupled_summary(run_dir)      # finished; only its summary was missing
+            atomic_write_json(cfd / "coupled-summary.json", summary)
+            return summary
+        t = None
+        prepare_coupled(case, run_dir)             # stopped after its last write, before the tables
     if t is not None:
         prepare_resume(case, run_dir, t)
     elif solution_times(case, cfd):

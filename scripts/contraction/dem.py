@@ -201,6 +201,7 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
     bounds = box_bounds(g)
     return {
         "processors": num.processors, "particle_file": "particles.data", "skin": num.skin,
+        "neigh_binsize": f" binsize {num.bin_size!r}" if num.bin_size > 0 else "",
         "box_include": "data.in" if n_particles > 0 else "box.in", "restart_file": "none",
         **{f"{axis}{side}": bounds[k][j] for k, axis in enumerate("xyz") for j, side in enumerate(("lo", "hi"))},
         "d": spec.particles.d, "r": spec.particles.radius, "rho_p": spec.particles.rho,

@@ -53,6 +53,10 @@ class DemNumerics:
     steps: int = 0              # DEM steps of a DEM-only run (0: end_time / dt)
     end_time: float = 0.2       # simulated time of a DEM-only run (s), when steps = 0
     skin: float = 1e-3          # neighbour skin (m): larger skin, fewer mesh neighbour rebuilds
+    bin_size: float = 4e-3      # neighbour bin (m); 0: LIGGGHTS' default, half the cut-off (d + skin). The wall
+                                # meshes' neighbour lists visit every bin a triangle overlaps at each rebuild:
+                                # 4 mm bins make a dilute release (the paper's) ~6x cheaper than the default
+                                # with identical results; dense packings want the default
     gravity: tuple[float, float, float] = (0.0, -9.81, 0.0)  # m/s2; the axis z is horizontal by default
     coupling_every: int = 20    # CFD step / DEM step (the paper: 4e-5 / 2e-6)
     write_every: int = 5000     # DEM steps between VTK / table writes
@@ -161,6 +165,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         steps=s.integer("steps", N.steps, lo=0, hi=10**10),
         end_time=s.number("end_time", N.end_time, lo=0.0, hi=1e4),
         skin=s.number("skin", N.skin, lo=0.0, hi=0.1),
+        bin_size=s.number("bin_size", N.bin_size, lo=0.0, hi=1.0, lo_open=False),
         gravity=_vector(s, "gravity", N.gravity),
         coupling_every=s.integer("coupling_every", N.coupling_every, lo=1, hi=100000),
         write_every=s.integer("write_every", N.write_every, lo=1, hi=10**9),

@@ -2,6 +2,7 @@
 
     mesh     gmsh O-grid -> gmshToFoam -> checkMesh; DEM wall STLs; inlet profile   (flow/)
     flow     steady liquid flow (simpleFoam), checked against developed-flow theory  (flow/flow-summary.json)
+             (with run.flow_cache, as in a sweep: both taken from the study's shared flows, flowcache.py)
     dem      coupled case CFD/ from the converged flow, DEM input and release from the seed  (CFD/, DEM/)
     coupled  couplingFoam + LIGGGHTS: event tables DEM/post/*.csv                     (CFD/coupled-summary.json)
     analyze  erosion-post analyze                                                     (analysis/)
@@ -43,13 +44,24 @@ def is_done(run_dir: Path, step: str) -> bool:
 
 
 def _mesh(case: Case, run_dir: Path) -> dict:
+    from .flowcache import cache_root, take_flow
     from .flowcase import prepare_flow
     shutil.rmtree(run_dir / "flow", ignore_errors=True)
+    root = cache_root(case, run_dir)
+    if root is not None:
+        # mesh and steady flow shared with the study's other members of the same flow
+        summary = take_flow(case, run_dir, root)
+        return {"flow_cache_entry": json.loads((run_dir / "run.json").read_text())["flow_cache_entry"],
+                "cells": summary["cells"]}
     return prepare_flow(case, run_dir)
 
 
 def _flow(case: Case, run_dir: Path) -> dict:
+    from .flowcache import cache_root
     from .flowcase import solve_flow
+    summary = run_dir / "flow" / "flow-summary.json"
+    if cache_root(case, run_dir) is not None and summary.is_file():
+        return json.loads(summary.read_text()) | {"from_cache": True}   # taken with the mesh
     return solve_flow(case, run_dir)
 
 

@@ -200,6 +200,9 @@ def member_raw(common: Mapping[str, Any], member: Member, study: str) -> dict[st
     raw.setdefault("flow", {})["inlet_velocity"] = member.velocity
     raw.setdefault("fluid", {})["name"] = member.fluid
     raw.setdefault("release", {})["seed"] = member.seed
+    # members of the same velocity and fluid share one mesh and steady flow (flowcache.py); --set
+    # run.flow_cache='' gives every member its own
+    raw.setdefault("run", {}).setdefault("flow_cache", "../flows")
     raw["description"] = f"study {study}, member {member.name}"
     return raw
 
