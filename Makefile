@@ -26,6 +26,10 @@ LAUNCHER   ?= srun
 # of coupled run: all impacts on the 0-5.5 mm sample and ~90 % of all reducing-wall impacts)
 DEMO_SET   := release.distance=0.03 dem.end_time=0.06
 DEMO_J     ?= 2
+# make paper: the paper's release 300 mm upstream; every member runs until 1.1 x its slowest particle's travel
+# time to the reducing wall (1.6 / 0.96 / 0.68 s crosslinked, 0.29 / 0.17 / 0.12 s base at 1.5 / 2.5 / 3.5 m/s)
+PAPER_SET  := release.arrival_factor=1.1
+PAPER_J    ?= 2
 
 .PHONY: help setup test validate demo paper sweep report slurm need-study flow mesh clean
 
@@ -79,7 +83,8 @@ demo: setup
 
 paper: setup
 	@$(CONTRACTION) sweep $(CASE) --study paper --runs-dir $(RUNS) --velocities 1.5,2.5,3.5 \
-		--fluids crosslinked,base --repeats 10 --preset medium --np $(NP) $(foreach s,$(SET),--set $(s)) -j $(J); \
+		--fluids crosslinked,base --repeats 10 --preset medium --np $(NP) $(foreach s,$(PAPER_SET) $(SET),--set $(s)) \
+		-j $(PAPER_J); \
 	rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
 

@@ -15,6 +15,7 @@ LIGGGHTS state is not in its restart file; not yet identified).
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import signal
@@ -24,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from .caseconfig import Case
-from .dem import find_dem_driver, liggghts_error, render_dem, template_values as dem_template_values
+from .dem import find_dem_driver, liggghts_error, render_dem, run_steps, template_values as dem_template_values
 from .flowcase import atomic_write_json
 from .foamrun import FoamError, foam_env, mpirun_prefix, run_foam, time_dirs
 from .render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
@@ -46,7 +47,7 @@ def coupled_values(case: Case) -> dict[str, object]:
     num = spec.dem
     dem = dem_template_values(case, spec, 1)
     cfd_dt = num.dt * num.coupling_every
-    steps = max(1, int(round(num.n_steps / num.coupling_every)))
+    steps = max(1, int(math.ceil(run_steps(case) / num.coupling_every)))
     return {
         "end_time": steps * cfd_dt, "cfd_dt": cfd_dt,
         "write_every": max(1, num.write_every // num.coupling_every),

@@ -111,6 +111,36 @@ def release_layers(spec: DemSpec, geometry: Geometry, fluid: Fluid, U: float) ->
     return out
 
 
+def arrival_time(particles: list[Particle], z_target: float) -> float:
+    """The slowest particle's travel time from its release to the plane z_target at its launch velocity."""
+    times = []
+    for p in particles:
+        if p.v[2] <= 0:
+            raise CaseError(f"release.arrival_factor: particle {p.id} is launched at vz = {p.v[2]} m/s and never "
+                            "arrives; allowed: a release moving towards the reducing wall (release.speed > 0 or "
+                            "< 0 for the liquid velocity)")
+        times.append((z_target - p.x[2]) / p.v[2])
+    return max(times)
+
+
+def run_steps(case: Case) -> int:
+    """DEM steps of the member's run: dem.steps or dem.end_time / dt, or with release.arrival_factor > 0 that
+    multiple of the slowest released particle's travel time to the reducing wall (the layers release)."""
+    spec = case.dem
+    assert spec is not None
+    rel = spec.release
+    if rel.arrival_factor <= 0:
+        return spec.dem.n_steps
+    if rel.mode != "layers":
+        raise CaseError(f"release.arrival_factor = {rel.arrival_factor} needs release.mode = 'layers' "
+                        f"(got {rel.mode!r}); allowed for feed: 0 with dem.end_time")
+    particles = release_layers(spec, case.geometry, case.fluid, case.flow.inlet_velocity)
+    if rel.velocity_file:
+        particles = read_velocity_file(Path(rel.velocity_file), particles)
+    t_end = rel.arrival_factor * arrival_time(particles, case.geometry.z_step)
+    return max(1, int(math.ceil(t_end / spec.dem.dt)))
+
+
 def read_velocity_file(path: Path, particles: list[Particle]) -> list[Particle]:
     """Per-particle initial velocities "id vx vy vz" (one a line, '#' comments), e.g. sampled from the CFD."""
     if not path.is_file():
@@ -241,7 +271,7 @@ def run_json_keys(case: Case, n_particles: int) -> dict[str, object]:
         "member": member_name(case), "seed": rel.seed, "inlet_velocity": case.flow.inlet_velocity,
         "particles": {"d": spec.particles.d, "rho": spec.particles.rho, "mass": spec.particles.mass},
         "materials": asdict(m),
-        "dem": asdict(spec.dem) | {"n_steps": spec.dem.n_steps, "rayleigh_time": spec.rayleigh_time,
+        "dem": asdict(spec.dem) | {"n_steps": run_steps(case), "rayleigh_time": spec.rayleigh_time,
                                    "rayleigh_fraction": spec.dem.dt / spec.rayleigh_time,
                                    "wall_contact_steps": hertz_contact_time(spec, case.flow.inlet_velocity)
                                    / spec.dem.dt},
@@ -344,7 +374,7 @@ def run_dem_case(case: Case, run_dir: Path, np_: int | None = None,
     run_dir = Path(run_dir)
     released = render_dem(case, run_dir, particles)
     nprocs = np_ if np_ is not None else case.np
-    summary = run_driver(run_dir / "DEM", case.dem.dem.n_steps, nprocs, case.dem.dem.write_every)
+    summary = run_driver(run_dir / "DEM", run_steps(case), nprocs, case.dem.dem.write_every)
     post = run_dir / "DEM" / "post"
     counts = {name: max(0, len((post / f"{name}.csv").read_text().splitlines()) - 1)
               for name in ("impacts", "collisions", "snapshots") if (post / f"{name}.csv").is_file()}

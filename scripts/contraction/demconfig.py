@@ -83,6 +83,9 @@ class Release:
     velocity_file: str = ""     # per-particle velocities "id vx vy vz" (e.g. sampled CFD), overrides speed
     concentration: float = 50.0 # feed: solids concentration (kg/m3; the experiment's 50)
     feed_length: float = 0.005  # feed: axial length of the insertion slab (m)
+    arrival_factor: float = 0.0 # layers: > 0 ends the run at this multiple of the slowest particle's travel time
+                                # from its release to the reducing wall (dem.end_time and dem.steps are then
+                                # not used): runs long enough for the release at every velocity
 
 
 @dataclass(frozen=True)
@@ -188,6 +191,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         velocity_file=str(s.table.get("velocity_file", R.velocity_file)),
         concentration=s.number("concentration", R.concentration, lo=0.0, hi=5000.0),
         feed_length=s.number("feed_length", R.feed_length, lo=0.0, hi=10.0),
+        arrival_factor=s.number("arrival_factor", R.arrival_factor, lo=0.0, hi=100.0, lo_open=False),
     )
     if release.n_spread >= release.n_per_layer:
         raise CaseError(f"{source}: release.n_spread = {release.n_spread} must be smaller than release.n_per_layer "

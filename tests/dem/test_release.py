@@ -111,3 +111,28 @@ def test_continuous_feed_hits_the_target_as_layer_f(tmp_path, dem_driver):
     assert "reducingWall" in set(imp["wall"])
     run = __import__("json").loads((tmp_path / "run.json").read_text())
     assert run["release"]["mode"] == "feed" and run["feed"]["concentration"] == 50.0
+
+
+def test_arrival_factor_sets_the_run_length_from_the_slowest_particle():
+    from contraction.caseconfig import CaseError, load_case
+    from contraction.dem import run_steps
+    from contraction.inlet_profile import laminar_newtonian
+
+    case_file = ROOT / "cases/contraction/case.toml"
+    base = ["flow.inlet_velocity=1.5", "release.distance=0.3"]
+    case = load_case(case_file, [*base, "release.arrival_factor=1.1"])
+    assert case.dem is not None
+    particles = release_layers(case.dem, case.geometry, case.fluid, 1.5)
+    # the slowest particle sits farthest from the axis: the developed laminar speed at its radius
+    r_max = max(math.hypot(p.x[0], p.x[1]) for p in particles)
+    slowest = next(p for p in particles if math.hypot(p.x[0], p.x[1]) == r_max)
+    u = float(laminar_newtonian(np.array([r_max]), case.geometry.D1 / 2, 1.5)[0])
+    t_expected = 1.1 * (case.geometry.z_step - slowest.x[2]) / u
+    assert run_steps(case) * case.dem.dem.dt == pytest.approx(t_expected, rel=1e-3)
+    # faster at 3.5 m/s; without the factor dem.end_time counts
+    assert run_steps(load_case(case_file, ["flow.inlet_velocity=3.5", "release.arrival_factor=1.1"])) < run_steps(case)
+    assert run_steps(load_case(case_file, base)) == case.dem.dem.n_steps
+    with pytest.raises(CaseError, match="needs release.mode = 'layers'"):
+        run_steps(load_case(case_file, [*base, "release.arrival_factor=1.1", "release.mode='feed'"]))
+    with pytest.raises(CaseError, match="never arrives"):
+        run_steps(load_case(case_file, [*base, "release.arrival_factor=1.1", "release.speed=0"]))

@@ -254,11 +254,22 @@ void Foam::cfdemCloud::computeForces
     scalarField& Ksl = Ksl_.primitiveFieldRef();
     vectorField& Us = Us_.primitiveFieldRef();
     vectorField& fCorr = fCorr_.primitiveFieldRef();
-    Ksl = 0;
-    Us = Zero;
-    fCorr = Zero;
+    // the source fields are non-zero in the cells of the last step's
+    // particles only
+    for (const label c : particleCells_)
+    {
+        Ksl[c] = 0;
+        Us[c] = Zero;
+        fCorr[c] = Zero;
+    }
+    DynamicList<label> particleCells(n);
 
-    interpolationCellPoint<vector> UInterp(U);
+    // the point values of U: once in frozenFlow, every step otherwise
+    if (!UInterp_.valid() || solveLiquid())
+    {
+        UInterp_.reset(new interpolationCellPoint<vector>(U));
+    }
+    const interpolationCellPoint<vector>& UInterp = UInterp_();
     tmp<volVectorField> tgradP;
     if (pressureGradientForce_)
     {
@@ -296,12 +307,15 @@ void Foam::cfdemCloud::computeForces
 
         drag += K*ur;
 
+        particleCells.append(c);
         Ksl[c] += K/V[c];
         Us[c] += K*v_[i]/V[c];
         fCorr[c] += K*(uf - U[c])/V[c];
     }
+    particleCells_.transfer(particleCells);
+    inplaceUniqueSort(particleCells_);
 
-    forAll(Ksl, c)
+    for (const label c : particleCells_)
     {
         if (Ksl[c] > 0)
         {
@@ -390,12 +404,12 @@ void Foam::cfdemCloud::evolve
 
     locate();
 
-    scalarField Vcell(mesh_.nCells(), Zero);
-    voidFraction_->particleVolume(x_, r_, cells_, owned_, search_, Vcell);
-    voidFraction_->voidFraction(Vcell, alpha_);
+    Vcell_.setSize(mesh_.nCells());
+    voidFraction_->particleVolume(x_, r_, cells_, owned_, search_, Vcell_);
+    voidFraction_->voidFraction(Vcell_, alpha_);
 
     // conservation of the particle volume over the cells (before the clip)
-    volumeInCells_ = gSum(Vcell);
+    volumeInCells_ = gSum(Vcell_);
     volumeOfParticles_ = 0;
     forAll(r_, i)
     {
@@ -445,7 +459,7 @@ Foam::vector Foam::cfdemCloud::totalSource(const volVectorField& U) const
 {
     const scalarField& V = mesh_.V();
     vector s(Zero);
-    forAll(V, c)
+    for (const label c : particleCells_)
     {
         s += V[c]*(Ksl_[c]*(Us_[c] - U[c]) - fCorr_[c]);
     }

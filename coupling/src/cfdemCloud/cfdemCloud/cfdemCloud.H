@@ -49,6 +49,7 @@ SourceFiles
 #include "Enum.H"
 #include "cellLocator.H"
 #include "OFstream.H"
+#include "interpolationCellPoint.H"
 
 #include "dataExchange.H"
 #include "voidFractionModel.H"
@@ -103,6 +104,13 @@ private:
         volScalarField Ksl_;
         volVectorField Us_;
         volVectorField fCorr_;
+
+        // Work space kept from step to step (no large allocation per step)
+        scalarField Vcell_;
+        //- Cells that hold a particle this step (the source terms' support)
+        labelList particleCells_;
+        //- u_f interpolation: kept while the liquid does not change (frozenFlow)
+        autoPtr<interpolationCellPoint<vector>> UInterp_;
 
         // Diagnostics
         autoPtr<OFstream> diag_;
