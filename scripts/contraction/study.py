@@ -548,7 +548,9 @@ def sweep(spec: SweepSpec, runs_dir: Path, *, jobs: int, force: bool = False, re
     _positive("-j", jobs)
     plan = plan_render(spec, runs_dir, force=force)
     write_plan(plan)
-    wanted = [plan.study_dir / m.name for m in members_of(spec)]
+    # run order: seed-major (stable within a seed), so that the first members started need different flows and
+    # compute them side by side; the later ones take them from the study's flow cache
+    wanted = [plan.study_dir / m.name for m in sorted(members_of(spec), key=lambda m: m.seed)]
     echo(f"sweep {spec.study}: {len(wanted)} member(s) in {plan.study_dir} ({len(plan.write)} rendered now, "
          f"{sum(is_finished(d) for d in wanted)} finished before)")
     if render_only:

@@ -48,6 +48,7 @@ def test_dem_time_step_above_30_percent_of_rayleigh(tmp_path):
     ("voidFractionModel", "bigCell", "voidFractionModel"),
     ("couplingMode", "threeWay", "couplingMode"),
     ("dataExchangeModel", "carrierPigeon", "dataExchangeModel"),
+    ("cellSearch", "octopus", "cellSearch"),
 ])
 def test_unknown_model_name(tmp_path, entry, value, family):
     cfd = prepare_settling(SPEC, tmp_path / "run")

@@ -18,6 +18,7 @@ import pytest
 import tomli_w
 
 from contraction.caseconfig import apply_overrides
+from contraction.foamrun import run_foam
 from tests.conftest import DEFAULT_CASE
 
 pytestmark = pytest.mark.openfoam
@@ -91,3 +92,16 @@ def test_two_mpi_ranks_give_the_same_impacts(serial, tmp_path):
     _run(run, "--np", "2")
     assert (run / "CFD/processor1").is_dir()
     _same_table(serial, run, rtol=1e-9)
+
+
+def test_face_plane_and_tetrahedral_cell_search_give_the_same_impacts(serial, tmp_path):
+    # the contraction mesh's faces are planar and its cells convex: cellSearch auto takes the face-plane test,
+    # and the tetrahedral decomposition (any mesh) finds the same cells, so the same trajectories
+    assert "cellLocator: inside test facePlanes" in (serial / "CFD/log.couplingFoam").read_text()
+    run = _member(tmp_path, flow_from=serial)
+    _run(run, "--until", "dem")
+    run_foam("foamDictionary", run / "CFD", ["constant/couplingProperties", "-entry", "cellSearch", "-set",
+                                             "cellTets"], log_name="foamDictionary")
+    _run(run)
+    assert "cellLocator: inside test cellTets" in (run / "CFD/log.couplingFoam").read_text()
+    _same_table(serial, run, rtol=1e-12)

@@ -87,6 +87,15 @@ def test_known_answer_profile(tmp_path, capsys):
     ann = pd.read_csv(run / "analysis" / "profile_annulus.csv")
     assert vol_map == pytest.approx(np.sum(ann["depth_paper_um"] * ann["area_m2"]), rel=1e-9)
 
+    # a bin's loss rates are Eq. 27 of its mean speeds (a grazing impact's own ratio would swamp a mean of
+    # ratios): 1 - mean|v_n'| / mean|v_n| over the bin's impacts
+    for row in (a, b):
+        in_bin = imp[(imp["L_mm"] >= row["L_lo_mm"]) & (imp["L_mm"] < row["L_hi_mm"])]
+        assert len(in_bin) == row["n_impacts"]
+        for kappa, v_in, v_out in (("kappa_n", "vn_in", "vn_out"), ("kappa_t", "vt_in", "vt_out")):
+            expected = 100 * (1 - in_bin[v_out].abs().mean() / in_bin[v_in].abs().mean())
+            assert row[kappa] == pytest.approx(expected, rel=1e-9, abs=1e-9)
+
     summary = json.loads((run / "analysis" / "summary.json").read_text())
     assert summary["counts"]["pairs"] == 8 and summary["counts"]["clustered"] == 4
     assert summary["paper_f_discontinuity"]["f_above"] == pytest.approx(0.557312, rel=1e-5)

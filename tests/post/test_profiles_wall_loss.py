@@ -52,3 +52,13 @@ def test_thickness_loss_by_hand():
 def test_triangle_areas():
     pts = np.array([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 3.0, 0.0]])
     assert triangle_areas(pts, np.array([[0, 1, 2]]))[0] == 3.0
+
+
+def test_bin_loss_rate_weighs_impacts_by_speed():
+    from erosion_post.profiles import bin_loss_rate
+    # bin 0: a normal impact 1 -> 0.4 m/s and a grazing one 1e-4 -> 0.05 m/s (its own ratio: -49,900 %):
+    # 1 - (0.4 + 0.05) / (1 + 1e-4) = 55.0045 %; bin 1: one impact 2 -> 0.5 m/s, 75 %; bin 2: empty
+    bins = np.array([0, 0, 1])
+    kappa = bin_loss_rate(bins, np.array([-1.0, -1e-4, -2.0]), np.array([0.4, 0.05, 0.5]), 3)
+    assert kappa[0] == pytest.approx(100 * (1 - 0.45 / 1.0001), rel=1e-12)
+    assert kappa[1] == pytest.approx(75.0, rel=1e-12) and np.isnan(kappa[2])

@@ -37,7 +37,7 @@ from erosion_post.impact import (
 from erosion_post.interference import InterferenceParams, Leaders, analyse_pairs
 from erosion_post.outputs import OutputBatch
 from erosion_post.params import DEFAULT_CONCENTRATION, AnalysisParams
-from erosion_post.profiles import bin_count, bin_mean, bin_sum
+from erosion_post.profiles import bin_count, bin_loss_rate, bin_mean, bin_sum
 from erosion_post.readers import COLLISIONS, IMPACTS, SNAPSHOTS, read_optional_table, read_table
 from erosion_post.run_config import RunConfig, read_run_config
 from erosion_post.wall_loss import (
@@ -324,6 +324,9 @@ def radial_profile(
     out["n_no_rebound"] = bin_count(b, nb, paired & ~np.isfinite(rows["tr_s"].to_numpy()))
     for q in PER_IMPACT_MEANS:
         out[q] = bin_mean(b, rows[q].to_numpy(), nb)
+    for kappa, v_in, v_out in (("kappa_n", "vn_in", "vn_out"), ("kappa_t", "vt_in", "vt_out"),
+                               ("kappa", "speed_in", "speed_out")):
+        out[kappa] = bin_loss_rate(b, rows[v_in].to_numpy(), rows[v_out].to_numpy(), nb)
     for q in PAIR_MEANS:
         out[q] = bin_mean(b, rows[q].to_numpy(), nb, paired)
     for q in DECAY_MEANS:

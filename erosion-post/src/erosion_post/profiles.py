@@ -10,6 +10,7 @@ import pandas as pd
 from scipy import stats
 
 from erosion_post.errors import InputError
+from erosion_post.impact import loss_rate
 
 
 def _select(bins: np.ndarray, values: np.ndarray | None, mask: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
@@ -42,6 +43,15 @@ def bin_mean(bins: np.ndarray, values: np.ndarray, n_bins: int, mask: np.ndarray
     count = np.bincount(b, minlength=n_bins)[:n_bins]
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def bin_loss_rate(bins: np.ndarray, speed_in: np.ndarray, speed_out: np.ndarray, n_bins: int) -> np.ndarray:
+    """Per-bin velocity loss rate, Eq. 27 of the bin's mean speeds: (1 - mean|v'| / mean|v|) x 100 %.
+
+    A mean of the impacts' own ratios is swamped by grazing impacts (v_n -> 0 gives -1000s of %); here an
+    impact weighs with its speed. NaN for an empty bin."""
+    return loss_rate(bin_mean(bins, np.abs(np.asarray(speed_in, dtype=float)), n_bins),
+                     bin_mean(bins, np.abs(np.asarray(speed_out, dtype=float)), n_bins))
 
 
 def student_interval(samples: np.ndarray, confidence: float = 0.95) -> tuple[np.ndarray, ...]:
