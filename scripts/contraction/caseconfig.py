@@ -144,6 +144,8 @@ class Coupling:
     drag: str = "DallaValle"          # the paper's Eq. 5-7
     void_fraction: str = "divided"
     exchange: str = "twoWayMPI"
+    keep_writes: int = 2              # CFD time directories kept (purgeWrite; 0: all): the latest serves a resume,
+                                      # the event tables hold the particle history
 
 
 @dataclass(frozen=True)
@@ -349,11 +351,13 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
         raise CaseError(f"{source}: run.flow_cache = {flow_cache!r} must be a directory path (a string; "
                         "\"\" for none)")
 
-    c = _Section(source, "coupling", _table(raw, "coupling", source), {"mode", "drag", "void_fraction", "exchange"})
+    c = _Section(source, "coupling", _table(raw, "coupling", source),
+                 {"mode", "drag", "void_fraction", "exchange", "keep_writes"})
     coupling = Coupling(mode=c.choice("mode", Coupling.mode, COUPLING_MODES),
                         drag=c.choice("drag", Coupling.drag, DRAG_MODELS),
                         void_fraction=c.choice("void_fraction", Coupling.void_fraction, VOID_FRACTION_MODELS),
-                        exchange=c.choice("exchange", Coupling.exchange, DATA_EXCHANGES))
+                        exchange=c.choice("exchange", Coupling.exchange, DATA_EXCHANGES),
+                        keep_writes=c.integer("keep_writes", Coupling.keep_writes, lo=0, hi=10**9))
 
     name = raw.get("name", "case")
     if not isinstance(name, str) or not name or any(c in name for c in "/ \t"):

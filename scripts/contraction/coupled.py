@@ -9,8 +9,10 @@ input's relative paths (meshes/, particles.data, post/) from there. OpenFOAM wri
 restart files (DEM/restart/liggghts.restart.<time>), the DEM's coupling arrays and per-atom forces at that
 moment, and flush the event tables; an interrupted run resumes from the last complete write and merges the
 tables. Known limitation: the resumed run reproduces the same events (ids, walls, triangles, onset and end
-steps) but not bitwise the same values: velocities differ by ~1e-4 of their scale after the resume point (some
-LIGGGHTS state is not in its restart file; not yet identified).
+steps) but not bitwise the same values: velocities differ by ~1e-4 of their scale after the resume point. Not
+round-off from a new atom order: the same run with another atom sort interval is bitwise identical, and a full
+set-up at every write (the resumed run's sequence) changes nothing; so some LIGGGHTS state does not round-trip
+through its restart file (suspect: the wall meshes' contact history), not yet identified.
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ def coupled_values(case: Case) -> dict[str, object]:
     return {
         "end_time": steps * cfd_dt, "cfd_dt": cfd_dt,
         "write_every": max(1, num.write_every // num.coupling_every),
+        "keep_writes": case.coupling.keep_writes,
         "np": case.np, "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
         "void_fraction_model": case.coupling.void_fraction, "drag_model": case.coupling.drag,
         "rho_fluid": case.fluid.rho, "g_cfd": " ".join(repr(c) for c in num.gravity),

@@ -181,16 +181,6 @@ void Foam::dataExchanges::twoWayMPI::writeRestart(const fileName& file)
     {
         demCore::fileExchange::writeDemState(file + ".forces", s);
     }
-
-    // Continue exactly as a run resumed from this write does: a full set-up
-    // (neighbour lists rebuilt and atoms sorted from the state just written)
-    // with the forces of this moment put back. The uninterrupted run and the
-    // resumed one then sum every force in the same order, so they stay the
-    // same to the last bit; without this, the set-up's new order changes the
-    // round-off, which the particle collisions amplify
-    refreshForces();
-    lammps_scatter_atoms(engine_->handle(), "f", 1, 3, s.x.data());
-    lammps_scatter_atoms(engine_->handle(), "torque", 1, 3, s.v.data());
 }
 
 bool Foam::dataExchanges::twoWayMPI::restoreForces(const fileName& restartFile)
