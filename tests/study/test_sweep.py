@@ -71,3 +71,13 @@ def test_rerun_completes_only_the_failed_member(tiny_study):
     assert tiny_study.good_before == tiny_study.good_after
     assert (d / GOOD / "log.sweep").read_text().count("==> ") == 1
     assert (d / BAD / "log.sweep").read_text().count("==> ") == 2
+
+
+def test_coupled_run_keeps_its_last_two_writes(tiny_study):
+    # coupling.keep_writes = 2 (purgeWrite): of the writes every 0.005 s of the 0.03 s run, 0.025 and 0.03 stay;
+    # the LIGGGHTS restarts of every write stay (small), so a resume finds the latest complete one
+    cfd = tiny_study.study_dir / GOOD / "CFD"
+    writes = sorted(float(p.name) for p in cfd.iterdir() if p.name[0].isdigit() and float(p.name) > 0)
+    assert writes == pytest.approx([0.025, 0.03]), writes
+    restarts = sorted((tiny_study.study_dir / GOOD / "DEM" / "restart").glob("liggghts.restart.*[0-9]"))
+    assert len(restarts) == 6, restarts
