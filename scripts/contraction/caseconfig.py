@@ -128,6 +128,10 @@ class Flow:
     max_iterations: int = 4000
     residual: float = 1e-8
     turbulence_intensity: float = 0.05
+    #: a run whose residuals stall ends when stationary (see foam-templates/steadyFlow/system/controlDict)
+    stall_after: int = 1000
+    stall_window: int = 200
+    stall_tolerance: float = 1e-6
 
 
 COUPLING_MODES = ("frozenFlow", "oneWay", "twoWay")
@@ -335,12 +339,16 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
                       mu_min=mu_min, mu_max=mu_max)
 
     fl = _Section(source, "flow", _table(raw, "flow", source),
-                  {"inlet_velocity", "max_iterations", "residual", "turbulence_intensity"})
+                  {"inlet_velocity", "max_iterations", "residual", "turbulence_intensity", "stall_after",
+                   "stall_window", "stall_tolerance"})
     flow = Flow(
         inlet_velocity=fl.number("inlet_velocity", None, lo=0.0, hi=100.0),
         max_iterations=fl.integer("max_iterations", Flow.max_iterations, lo=1, hi=1_000_000),
         residual=fl.number("residual", Flow.residual, lo=0.0, hi=1.0),
         turbulence_intensity=fl.number("turbulence_intensity", Flow.turbulence_intensity, lo=0.0, hi=1.0),
+        stall_after=fl.integer("stall_after", Flow.stall_after, lo=0, hi=1_000_000),
+        stall_window=fl.integer("stall_window", Flow.stall_window, lo=2, hi=100_000),
+        stall_tolerance=fl.number("stall_tolerance", Flow.stall_tolerance, lo=0.0, hi=1.0),
     )
 
     r = _Section(source, "run", _table(raw, "run", source), {"np", "dem_np", "flow_cache"})

@@ -90,7 +90,8 @@ def main(argv: list[str] | None = None) -> int:
         elif args.command == "flow":
             from .flowcase import run_flow_case
             s = run_flow_case(case, args.run_dir, force=args.force)
-            print(f"flow: {s['cells']} cells, {s['iterations']} iterations, {s['wall_time_total_s']:.0f} s; "
+            print(f"flow: {s['cells']} cells, {s['iterations']} iterations ({s['convergence']}), "
+                  f"{s['wall_time_total_s']:.0f} s; "
                   f"pressure drop {s['pressure_drop_Pa']:.1f} Pa; dp/dz upstream {s['dpdz_upstream_Pa_m']:.1f} "
                   f"Pa/m ({100 * s['dpdz_upstream_error']:+.2f} % vs theory); summary: "
                   f"{args.run_dir / 'flow/flow-summary.json'}")

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import shutil
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -63,6 +65,12 @@ def flow_template_values(case: Case) -> dict[str, object]:
     return {
         "max_iterations": fl.max_iterations,
         "residual": fl.residual,
+        "stall_after": fl.stall_after,
+        "stall_window": fl.stall_window,
+        "stall_tolerance": fl.stall_tolerance,
+        # kinematic pressure and speed scales of the stationarity test: the downstream dynamic head and speed
+        "stall_tolerance_p": fl.stall_tolerance * (U * (g.D1 / g.D2) ** 2) ** 2,
+        "stall_tolerance_U": fl.stall_tolerance * U * (g.D1 / g.D2) ** 2,
         "length": g.length,
         "axis_points": 400,
         "np": case.np,
@@ -137,8 +145,13 @@ def solve_flow(case: Case, run_dir: str | Path) -> dict:
         "np": case.np, "wall_time_solve_s": time.perf_counter() - t0,
         "wall_time_total_s": facts["wall_time_mesh_s"] + time.perf_counter() - t0,
         "iterations": _last_iteration(cfd),
+        **convergence(cfd / "log.simpleFoam"),
     }
     atomic_write_json(cfd / "flow-summary.json", summary)
+    if summary["convergence"] == "max_iterations":
+        print(f"flow: warning: {cfd} reached flow.max_iterations = {case.flow.max_iterations} neither converged "
+              f"(residuals {summary['final_residuals']}) nor stationary; the flow may be unconverged",
+              file=sys.stderr)
     meta = json.loads((run_dir / "run.json").read_text())
     meta["status"] = "flow-done"
     atomic_write_json(run_dir / "run.json", meta)
@@ -155,6 +168,28 @@ def run_flow_case(case: Case, run_dir: str | Path, *, force: bool = False) -> di
         shutil.rmtree(run_dir / "DEM" / "meshes", ignore_errors=True)
     prepare_flow(case, run_dir)
     return solve_flow(case, run_dir)
+
+
+_RESIDUAL = re.compile(r"Solving for (\w+), Initial residual = ([-+0-9.eE]+)")
+
+
+def convergence(log: Path) -> dict:
+    """How the steady run ended, from its log: ``residuals`` (residualControl met), ``stationary`` (the
+    residuals stalled but the inlet pressure and peak speed stopped changing: the runTimeControl of the
+    controlDict ended it) or ``max_iterations`` (neither: the flow may not be converged); and the initial
+    residuals of the last iteration (the first solve of each field in it)."""
+    text = log.read_text(errors="replace")
+    if "SIMPLE solution converged" in text:
+        how = "residuals"
+    elif "condition satisfied" in text and "Stopping calculation" in text:
+        how = "stationary"
+    else:
+        how = "max_iterations"
+    last = text[text.rfind("\nTime = "):]
+    residuals: dict[str, float] = {}
+    for field, value in _RESIDUAL.findall(last):
+        residuals.setdefault(field, float(value))
+    return {"convergence": how, "final_residuals": residuals}
 
 
 def _last_iteration(cfd: Path) -> int:

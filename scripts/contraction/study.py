@@ -18,6 +18,7 @@ import fcntl
 import json
 import math
 import os
+import queue
 import re
 import shutil
 import signal
@@ -26,7 +27,7 @@ import sys
 import threading
 import time
 import tomllib
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -481,10 +482,55 @@ def run_member(member_dir: Path, np: int, children: _Children, command: CommandF
         lock_fh.close()
 
 
+class _Dispatcher:
+    """Hands the members to the workers one at a time, in their order, except that a worker does not take a
+    member whose flow another running member is still computing (it would only wait on the study's flow lock,
+    a core idle): it takes the next member of another flow, and waits only when every member left shares a
+    flow being computed. A flow counts as computed once any member of it has finished its flow step."""
+
+    def __init__(self, member_dirs: Sequence[Path], flow_of: Mapping[Path, Any] | None, poll_s: float = 1.0):
+        self.pending = list(member_dirs)
+        self.flow_of = dict(flow_of or {})
+        self.running: set[Path] = set()
+        self.cond = threading.Condition()
+        self.poll_s = poll_s
+
+    def _flow_done(self, flow: Any) -> bool:
+        return any((d / ".done" / "flow").is_file() for d, f in self.flow_of.items() if f == flow)
+
+    def _computing(self) -> set[Any]:
+        flows = {self.flow_of.get(d) for d in self.running} - {None}
+        return {f for f in flows if not self._flow_done(f)}
+
+    def take(self, stopped: threading.Event) -> Path | None:
+        """The next member for a worker, or None when none is left (or the sweep was stopped)."""
+        with self.cond:
+            while self.pending and not stopped.is_set():
+                computing = self._computing()
+                for k, d in enumerate(self.pending):
+                    if is_finished(d) or self.flow_of.get(d) not in computing:
+                        self.running.add(d)
+                        return self.pending.pop(k)
+                self.cond.wait(self.poll_s)
+            if self.pending:            # stopped: the rest is reported as cancelled
+                d = self.pending.pop(0)
+                self.running.add(d)
+                return d
+            return None
+
+    def done(self, d: Path) -> None:
+        with self.cond:
+            self.running.discard(d)
+            self.cond.notify_all()
+
+
 def run_members(member_dirs: Sequence[Path], *, jobs: int, np: int, progress: bool = True,
-                command: CommandFn = member_command, desc: str = "sweep") -> tuple[list[MemberResult], bool]:
+                command: CommandFn = member_command, desc: str = "sweep",
+                flow_of: Mapping[Path, Any] | None = None) -> tuple[list[MemberResult], bool]:
     """Run the members with ``jobs`` workers; one failure does not stop the others. SIGINT/SIGTERM stop the
-    running members (their pipelines resume on the next sweep). Returns the results and whether stopped."""
+    running members (their pipelines resume on the next sweep). ``flow_of`` maps a member to its flow (members
+    of one flow share it through the study's flow cache): a worker does not start a member whose flow another
+    worker is computing while members of other flows are left. Returns the results and whether stopped."""
     from tqdm import tqdm
 
     children = _Children()
@@ -497,6 +543,18 @@ def run_members(member_dirs: Sequence[Path], *, jobs: int, np: int, progress: bo
         killer.daemon = True
         killer.start()
 
+    dispatcher = _Dispatcher(member_dirs, flow_of)
+    finished: queue.Queue[MemberResult] = queue.Queue()
+
+    def worker() -> None:
+        while (d := dispatcher.take(stopped)) is not None:
+            try:
+                finished.put(run_member(d, np, children, command))
+            except Exception as err:  # noqa: BLE001 - one member's error must not stop the sweep
+                finished.put(MemberResult(d.name, "failed", reason=f"sweep error: {err}"))
+            finally:
+                dispatcher.done(d)
+
     in_main = threading.current_thread() is threading.main_thread()
     old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)} if in_main else {}
     results: list[MemberResult] = []
@@ -505,9 +563,10 @@ def run_members(member_dirs: Sequence[Path], *, jobs: int, np: int, progress: bo
                file=sys.stderr, dynamic_ncols=True)
     try:
         with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-            futures = {pool.submit(run_member, d, np, children, command): d for d in member_dirs}
-            for fut in as_completed(futures):
-                r = fut.result()
+            for _ in range(max(1, jobs)):
+                pool.submit(worker)
+            while len(results) < len(member_dirs):
+                r = finished.get()
                 results.append(r)
                 counts = {s: sum(1 for x in results if x.status == s) for s in ("finished", "skipped", "failed")}
                 bar.set_postfix(counts, refresh=False)
@@ -549,14 +608,17 @@ def sweep(spec: SweepSpec, runs_dir: Path, *, jobs: int, force: bool = False, re
     plan = plan_render(spec, runs_dir, force=force)
     write_plan(plan)
     # run order: seed-major (stable within a seed), so that the first members started need different flows and
-    # compute them side by side; the later ones take them from the study's flow cache
-    wanted = [plan.study_dir / m.name for m in sorted(members_of(spec), key=lambda m: m.seed)]
+    # compute them side by side; the later ones take them from the study's flow cache, and a worker never
+    # waits on a flow another one computes while members of other flows are left (_Dispatcher)
+    ordered = sorted(members_of(spec), key=lambda m: m.seed)
+    wanted = [plan.study_dir / m.name for m in ordered]
+    flow_of = {plan.study_dir / m.name: (m.velocity, m.fluid) for m in ordered}
     echo(f"sweep {spec.study}: {len(wanted)} member(s) in {plan.study_dir} ({len(plan.write)} rendered now, "
          f"{sum(is_finished(d) for d in wanted)} finished before)")
     if render_only:
         return 0
     results, stopped = run_members(wanted, jobs=jobs, np=spec.np, progress=progress, command=command,
-                                   desc=f"sweep {spec.study}")
+                                   desc=f"sweep {spec.study}", flow_of=flow_of)
     for line in summary_lines(spec.study, results, stopped):
         echo(line)
     if stopped:

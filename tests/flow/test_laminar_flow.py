@@ -82,3 +82,31 @@ def test_run_directory_layout(serial):
 def test_existing_run_directory_is_not_overwritten(serial, default_case):
     proc = run_contraction("flow", default_case, "--run-dir", serial["run_dir"])
     assert proc.returncode == 2 and "--force" in proc.stderr
+
+
+def test_converged_run_says_so(serial):
+    assert serial["convergence"] == "residuals"
+    assert serial["iterations"] < 4000
+    assert set(serial["final_residuals"]) >= {"Ux", "Uy", "Uz", "p"}
+    assert max(serial["final_residuals"].values()) < 1e-8
+
+
+def test_stalled_run_ends_when_stationary(serial, tmp_path_factory, default_case):
+    """Residuals that cannot reach residualControl (1e-14 here) stop the run once the inlet pressure and the
+    peak speed are stationary (after 60 iterations, over a 20-iteration window, within 1e-3 of U2^2 and U2),
+    long before max_iterations; the pressure drop is then within 1e-4 of the converged one."""
+    s = _run(tmp_path_factory, default_case, "stall", "--set", "flow.residual=1e-14", "--set", "flow.stall_after=60",
+             "--set", "flow.stall_window=20", "--set", "flow.stall_tolerance=1e-3")
+    assert s["convergence"] == "stationary"
+    assert 60 < s["iterations"] < serial["iterations"]
+    assert s["pressure_drop_Pa"] == pytest.approx(serial["pressure_drop_Pa"], rel=1e-4)
+
+
+def test_run_out_of_iterations_warns(tmp_path_factory, default_case):
+    require("simpleFoam", "gmshToFoam")
+    run_dir = tmp_path_factory.mktemp("short") / "member"
+    proc = run_contraction("flow", default_case, "--run-dir", run_dir, "--set", "flow.max_iterations=5")
+    assert proc.returncode == 0, proc.stderr
+    s = json.loads((run_dir / "flow" / "flow-summary.json").read_text())
+    assert s["convergence"] == "max_iterations" and s["iterations"] == 5
+    assert "flow: warning:" in proc.stderr and "max_iterations = 5" in proc.stderr

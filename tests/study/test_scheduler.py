@@ -4,6 +4,7 @@ test_sweep / test_resume): parallel workers, failure isolation, skipping finishe
 from __future__ import annotations
 
 import fcntl
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -114,3 +115,45 @@ def test_stopped_sweep_stops_its_members(tmp_path):
         alive = False
     assert not alive, "the member's process outlived the stopped sweep"
     assert not (dirs[1] / "pid").exists()
+
+
+FLOW_FAKE = r'''
+import pathlib, sys, time
+d = pathlib.Path(sys.argv[1])
+(d / "started").write_text(repr(time.time()))
+time.sleep(0.6)                                   # its flow step
+(d / ".done").mkdir(exist_ok=True)
+(d / ".done" / "flow").write_text(repr(time.time()))
+time.sleep(2.0)                                   # its coupled run
+(d / ".done" / "member").write_text(repr(time.time()))
+'''
+
+
+def _stamp(d: Path, name: str) -> float:
+    return float((d / name).read_text()) if name == "started" else float((d / ".done" / name).read_text())
+
+
+def test_a_worker_does_not_wait_on_a_flow_another_computes(tmp_path):
+    """Members A1, A2 share flow A, B1 has flow B; with 2 workers the second takes B1, not A2 (which would
+    only wait on A's lock), and A2 starts once A1's flow step is done, before A1 ends."""
+    script = tmp_path / "flow_fake.py"
+    script.write_text(FLOW_FAKE)
+    a1, a2, b1 = (tmp_path / n for n in ("u2.5-crosslinked-s1", "u2.5-crosslinked-s2", "u2.5-base-s1"))
+    for d in (a1, a2, b1):
+        d.mkdir()
+    results, _ = run_members([a1, a2, b1], jobs=2, np=1, progress=False,
+                             command=lambda d, np: [sys.executable, str(script), str(d)],
+                             flow_of={a1: "A", a2: "A", b1: "B"})
+    assert [r.status for r in results] == ["finished"] * 3
+    assert _stamp(b1, "started") < _stamp(a1, "flow") < _stamp(a2, "started"), \
+        "the second worker took A2 and waited on flow A instead of starting B1"
+
+    # only members of a flow being computed left: the free worker waits for the flow step, not the member
+    for d in (a1, a2):
+        shutil.rmtree(d)
+        d.mkdir()
+    results, _ = run_members([a1, a2], jobs=2, np=1, progress=False,
+                             command=lambda d, np: [sys.executable, str(script), str(d)],
+                             flow_of={a1: "A", a2: "A"})
+    assert [r.status for r in results] == ["finished"] * 2
+    assert _stamp(a1, "flow") <= _stamp(a2, "started") < _stamp(a1, "member")
