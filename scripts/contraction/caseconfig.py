@@ -131,7 +131,7 @@ class Flow:
     #: a run whose residuals stall ends when stationary (see foam-templates/steadyFlow/system/controlDict)
     stall_after: int = 1000
     stall_window: int = 200
-    stall_tolerance: float = 1e-6
+    stall_tolerance: float = 1e-5
 
 
 COUPLING_MODES = ("frozenFlow", "oneWay", "twoWay")
