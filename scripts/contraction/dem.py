@@ -2,7 +2,7 @@
 
     <run_dir>/DEM/in.dem, in.coupled, setup.in, ...  rendered from liggghts-input/contraction + common
     <run_dir>/DEM/particles.data                     the release (LIGGGHTS data file: ids, types, positions,
-                                                     velocities); types 1 = layer I, 2 = layer J, 3 = feed F
+                                                     velocities); types 2 = layer I, 3 = layer J, 4 = feed F (1: the walls)
     <run_dir>/DEM/recorders.txt                      recorder settings (demDriver -recorders, coupling solver)
     <run_dir>/DEM/meshes/*.stl                       wall STLs (wall_stl.write_wall_stls)
     <run_dir>/DEM/post/impacts.csv, collisions.csv, snapshots.csv, vtk/   written by the recorders
@@ -41,8 +41,11 @@ from .inlet_profile import axial_profile
 from .render import LIGGGHTS_TEMPLATES, ROOT, render_tree
 from .wall_stl import write_wall_stls
 
-LAYER_TYPES = {"I": 1, "J": 2, "F": 3}
-WALL_TYPE = 4
+#: LIGGGHTS material types: the walls are type 1, so that the smallest type in use is always 1 (LIGGGHTS stops
+#: at its next init, e.g. a restart write, when no particle of type 1 is left: "Atom types must start from 1")
+WALL_TYPE = 1
+LAYER_TYPES = {"I": 2, "J": 3, "F": 4}
+N_TYPES = 4
 
 
 class DemError(RuntimeError):
@@ -202,7 +205,7 @@ def particle_data_text(particles: list[Particle], spec: DemSpec, geometry: Geome
     """LIGGGHTS data file (atom_style granular): box, types, Atoms (id type diameter density x y z),
     Velocities (id vx vy vz wx wy wz)."""
     (xl, xh), (yl, yh), (zl, zh) = box_bounds(geometry)
-    lines = [f"LIGGGHTS data file: {note}", "", f"{len(particles)} atoms", "4 atom types", "",
+    lines = [f"LIGGGHTS data file: {note}", "", f"{len(particles)} atoms", f"{N_TYPES} atom types", "",
              f"{xl!r} {xh!r} xlo xhi", f"{yl!r} {yh!r} ylo yhi", f"{zl!r} {zh!r} zlo zhi"]
     if particles:   # (an empty release uses box.in: LIGGGHTS misreads a data file without atoms)
         lines += ["", "Atoms", ""]
@@ -214,7 +217,18 @@ def particle_data_text(particles: list[Particle], spec: DemSpec, geometry: Geome
 
 
 def _matrix(pp: float, pw: float) -> str:
-    return " ".join(repr(pw if WALL_TYPE in (i, j) else pp) for i in range(1, 5) for j in range(1, 5))
+    types = range(1, N_TYPES + 1)
+    return " ".join(repr(pw if WALL_TYPE in (i, j) else pp) for i in types for j in types)
+
+
+def _per_type(particle: float, wall: float) -> str:
+    return " ".join(repr(wall if t == WALL_TYPE else particle) for t in range(1, N_TYPES + 1))
+
+
+def layer_of_type(feed: bool) -> str:
+    """The recorders' layer label of each atom type (type 1 = the walls: "wall", no particle has it)."""
+    names = {t: layer for layer, t in LAYER_TYPES.items()} | {WALL_TYPE: "wall"}
+    return " ".join(names[t] if names[t] == "wall" or not feed else "F" for t in range(1, N_TYPES + 1))
 
 
 def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, object]:
@@ -235,15 +249,14 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
         "box_include": "data.in" if n_particles > 0 else "box.in", "restart_file": "none",
         **{f"{axis}{side}": bounds[k][j] for k, axis in enumerate("xyz") for j, side in enumerate(("lo", "hi"))},
         "d": spec.particles.d, "r": spec.particles.radius, "rho_p": spec.particles.rho,
-        "E_types": " ".join(repr(v) for v in (m.E_p, m.E_p, m.E_p, m.E_w)),
-        "nu_types": " ".join(repr(v) for v in (m.nu_p, m.nu_p, m.nu_p, m.nu_w)),
+        "E_types": _per_type(m.E_p, m.E_w), "nu_types": _per_type(m.nu_p, m.nu_w), "wall_type": WALL_TYPE,
+        "n_types": N_TYPES,
         "e_matrix": _matrix(e_pp, e_pw), "mu_matrix": _matrix(m.mu_pp, m.mu_pw),
         "mur_matrix": _matrix(m.mur_pp, m.mur_pw),
         "dt": num.dt, "g": g_mag, "g_vector": " ".join(repr(c) for c in g_dir),
         "check_every": num.write_every, "dt_warn_fraction": 0.3,
         "release_include": "feed.in" if rel.mode == "feed" else "layers.in",
-        # LIGGGHTS needs particle type 1 present: the feed's particles are type 1, all labelled F
-        "feed_type": 1, "layer_of_type": "F F F" if rel.mode == "feed" else "I J F", "feed_concentration": rel.concentration,
+        "feed_type": LAYER_TYPES["F"], "layer_of_type": layer_of_type(rel.mode == "feed"), "feed_concentration": rel.concentration,
         "feed_massrate": rel.concentration * U * area, "feed_radius": g.D1 / 2 - spec.particles.d,
         "feed_zlo": z_feed, "feed_zhi": z_feed + rel.feed_length, "feed_velocity": feed_speed,
         "feed_every": max(1, int(0.5 * rel.feed_length / (feed_speed * num.dt))),

@@ -13,7 +13,7 @@ import pytest
 
 from contraction.dem import layer_planes, release_layers
 
-from .conftest import ROOT, RELEASE_SET, case_with, run_release
+from .conftest import ROOT, RELEASE_SET, case_with, run_particles, run_release
 
 VELOCITY_COLUMNS = ["vx_in", "vy_in", "vz_in", "vx_out", "vy_out", "vz_out",
                     "wx_in", "wy_in", "wz_in", "wx_out", "wy_out", "wz_out"]
@@ -136,3 +136,20 @@ def test_arrival_factor_sets_the_run_length_from_the_slowest_particle():
         run_steps(load_case(case_file, [*base, "release.arrival_factor=1.1", "release.mode='feed'"]))
     with pytest.raises(CaseError, match="never arrives"):
         run_steps(load_case(case_file, [*base, "release.arrival_factor=1.1", "release.speed=0"]))
+
+
+def test_a_release_without_layer_I_particles_runs(tmp_path, dem_driver):
+    """LIGGGHTS stops at every init (a run's set-up, a restart write) unless the smallest atom type in use is 1.
+    The walls hold type 1, so a run whose layer-I particles have all left the domain (or never were) goes on:
+    here a layer-J particle alone, launched at the reducing wall."""
+    from contraction.dem import LAYER_TYPES, WALL_TYPE, Particle
+
+    assert WALL_TYPE == 1 and min(LAYER_TYPES.values()) > WALL_TYPE
+    case = case_with(*RELEASE_SET)
+    g = case.geometry
+    r = 0.5 * (g.D1 + g.D2) / 2                     # mid-annulus of the reducing wall
+    lone = Particle(1, "J", (r, 0.0, g.z_step - 0.005), (0.0, 0.0, 2.5))
+    tables = run_particles(case, tmp_path, [lone], 3500)
+    assert set(tables["snapshots"]["layer"]) == {"J"}
+    hits = tables["impacts"][tables["impacts"]["wall"] == "reducingWall"]
+    assert len(hits) >= 1 and set(hits["layer"]) == {"J"}

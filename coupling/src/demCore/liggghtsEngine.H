@@ -94,7 +94,7 @@ public:
     );
 
     //- Atom type by id on every rank (row = id-1, absent ids: 0); the
-    //  layer of a particle is its type (1 = I, 2 = J, 3 = F)
+    //  layer of a particle is its type (RecorderSettings::layerOfType)
     void getTypes(std::vector<int>& type);
 
     //- To fix couple/cfd/force/implicit: Ksl (maxTag), uf (3*maxTag),

@@ -44,7 +44,7 @@ void writeParticlesVtk
     std::snprintf(buf, sizeof(buf), "POINT_DATA %zu\nSCALARS id int 1\nLOOKUP_TABLE default\n", n);
     s += buf;
     for (const std::size_t t : present) s += std::to_string(t + 1) + "\n";
-    s += "SCALARS layer int 1\nLOOKUP_TABLE default\n";
+    s += "SCALARS atomType int 1\nLOOKUP_TABLE default\n";
     for (const std::size_t t : present) s += std::to_string(t < type.size() ? type[t] : 0) + "\n";
     s += "SCALARS radius double 1\nLOOKUP_TABLE default\n";
     for (const std::size_t t : present)

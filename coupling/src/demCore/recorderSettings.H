@@ -37,9 +37,10 @@ struct RecorderSettings
     //  (mesh index i -> wallNames[i]); empty: use the mesh fix IDs
     std::vector<std::string> wallNames;
 
-    //- Layer label of atom type t at index t-1 ("I", "J", "F"); types beyond
-    //  the list get "F"
-    std::vector<std::string> layerOfType = {"I", "J", "F"};
+    //- Layer label of atom type t at index t-1 ("I", "J", "F", or "wall" for
+    //  the walls' material type, which no particle has); types beyond the
+    //  list get "F"
+    std::vector<std::string> layerOfType = {"wall", "I", "J", "F"};
 
     // Target: the reducing wall, the annulus z = targetZ, targetRInner <= r <= targetROuter
     double targetZ = 0.0;

@@ -69,9 +69,13 @@ RecorderSettings readRecorderSettings(const std::string& path)
             {
                 for (const auto& l : w)
                 {
-                    if (l != "I" && l != "J" && l != "F")
+                    if (l != "I" && l != "J" && l != "F" && l != "wall")
                     {
-                        throw std::runtime_error(k + ": layer '" + l + "' is not known; allowed: I, J, F");
+                        throw std::runtime_error
+                        (
+                            k + ": layer '" + l + "' is not known; allowed: I, J, F, wall"
+                            " (a type no particle has)"
+                        );
                     }
                 }
                 s.layerOfType = w;
