@@ -11,8 +11,10 @@ moment, and flush the event tables; an interrupted run resumes from the last com
 tables. Known limitation: the resumed run reproduces the same events (ids, walls, triangles, onset and end
 steps) but not bitwise the same values: velocities differ by ~1e-4 of their scale after the resume point. Not
 round-off from a new atom order: the same run with another atom sort interval is bitwise identical, and a full
-set-up at every write (the resumed run's sequence) changes nothing; so some LIGGGHTS state does not round-trip
-through its restart file (suspect: the wall meshes' contact history), not yet identified.
+set-up at every write (the resumed run's sequence) changes nothing, and the run is not that sensitive (every
+start position changed by 1e-14 relative moves the table by <= 2e-10 relative); so some state does not round-trip
+through the restart. Not the wall contact history either: in the tiny member the first wall contact comes long
+after the resume point and the values still differ. Not yet identified.
 """
 
 from __future__ import annotations
