@@ -227,8 +227,8 @@ def _per_type(particle: float, wall: float) -> str:
 
 def layer_of_type(feed: bool) -> str:
     """The recorders' layer label of each atom type (type 1 = the walls: "wall", no particle has it)."""
-    names = {t: layer for layer, t in LAYER_TYPES.items()} | {WALL_TYPE: "wall"}
-    return " ".join(names[t] if names[t] == "wall" or not feed else "F" for t in range(1, N_TYPES + 1))
+    names = {t: "F" if feed else layer for layer, t in LAYER_TYPES.items()} | {WALL_TYPE: "wall"}
+    return " ".join(names[t] for t in range(1, N_TYPES + 1))
 
 
 def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, object]:

@@ -59,6 +59,7 @@ def flow_template_values(case: Case) -> dict[str, object]:
         nu = f.nu
         k, n, nu_min, nu_max = nu, 1.0, nu, nu
     U = fl.inlet_velocity
+    U2 = U * (g.D1 / g.D2) ** 2            # downstream bulk velocity
     k_in = 1.5 * (fl.turbulence_intensity * U) ** 2
     ell = 0.07 * g.D1                      # mixing length of developed pipe flow
     cmu = 0.09
@@ -69,8 +70,8 @@ def flow_template_values(case: Case) -> dict[str, object]:
         "stall_window": fl.stall_window,
         "stall_tolerance": fl.stall_tolerance,
         # kinematic pressure and speed scales of the stationarity test: the downstream dynamic head and speed
-        "stall_tolerance_p": fl.stall_tolerance * (U * (g.D1 / g.D2) ** 2) ** 2,
-        "stall_tolerance_U": fl.stall_tolerance * U * (g.D1 / g.D2) ** 2,
+        "stall_tolerance_p": fl.stall_tolerance * U2**2,
+        "stall_tolerance_U": fl.stall_tolerance * U2,
         "length": g.length,
         "axis_points": 400,
         "np": case.np,

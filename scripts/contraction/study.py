@@ -36,6 +36,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import tomli_w
 
 from .caseconfig import FLUIDS, MESH_PRESETS, CaseError, apply_overrides, parse_case
+from .member import done_marker
 
 MEMBER_FILE = "member.toml"
 STUDY_FILE = "study.json"
@@ -496,7 +497,7 @@ class _Dispatcher:
         self.poll_s = poll_s
 
     def _flow_done(self, flow: Any) -> bool:
-        return any((d / ".done" / "flow").is_file() for d, f in self.flow_of.items() if f == flow)
+        return any(done_marker(d, "flow").is_file() for d, f in self.flow_of.items() if f == flow)
 
     def _computing(self) -> set[Any]:
         flows = {self.flow_of.get(d) for d in self.running} - {None}

@@ -4,7 +4,8 @@
 Description
     Legacy VTK (ASCII polydata) of the particles for ParaView: one vertex per
     present id (radius > 0) with id, atom type (its layer: 2 = I, 3 = J,
-    4 = F, as layerOfType of recorders.txt), radius and velocity. Written atomically by the caller's rank (call it on one rank).
+    4 = F, as layerOfType of recorders.txt), radius and velocity. Written
+    atomically by the caller's rank (call it on one rank).
 
 SourceFiles
     particleVtkWriter.C
