@@ -2,8 +2,9 @@
 """Benchmark of the coupling (not a test): on the contraction mesh, the same number of CFD steps of
 
     A  the stock pimpleFoam (liquid only)
-    B  couplingFoam, two-way, 120 particles (the paper's two layers); also one-way (B1: the liquid does not
-       feel the particles, the machinery of the coupling alone)
+    B  couplingFoam, two-way, 120 particles (the paper's two layers), the default d(alpha)/dt from the particle
+       volume flux; also one-way (B1: the liquid does not feel the particles, the machinery of the coupling alone)
+       and two-way with d(alpha)/dt differenced in time (B2: the layers' void fraction jumps from cell to cell)
     C  couplingFoam, two-way, 10,000 particles (a lattice filling the upstream pipe)
     D  LIGGGHTS alone (the packaged `liggghts` binary) on C's particles for the same DEM steps (its own loop
        time, the median of three runs: a 0.5 s loop varies by +-20 % from run to run here)
@@ -53,6 +54,13 @@ def lattice_particles(n: int, D1: float, d: float, z0: float, U: float) -> list[
             out.append(Particle(len(out) + 1, "I", (float(x), float(y), float(z)), (0.0, 0.0, u)))
         z += a
     return out
+
+
+def pressure_iterations(cfd: Path) -> int:
+    """Linear-solver iterations for p over the run (from the solver's log)."""
+    log = next(cfd.glob("log.*Foam"))
+    return sum(int(line.rsplit("No Iterations", 1)[1]) for line in log.read_text().splitlines()
+               if "Solving for p," in line)
 
 
 def timed(fn) -> float:
@@ -105,6 +113,10 @@ def main() -> int:
     b1 = member("coupled-120-oneWay")
     run_foam("foamDictionary", b1 / "CFD", ["constant/couplingProperties", "-entry", "couplingMode", "-set", "oneWay"])
     results["coupled_120_oneWay"] = timed(lambda: run_coupled(case, b1))
+    b2 = member("coupled-120-timeDerivative")
+    run_foam("foamDictionary", b2 / "CFD",
+             ["constant/couplingProperties", "-entry", "ddtAlpha", "-set", "timeDerivative"])
+    results["coupled_120_timeDerivative"] = timed(lambda: run_coupled(case, b2))
     # C: 10,000 particles
     c = member("coupled-10k")
     particles = lattice_particles(args.particles, case.geometry.D1, case.dem.particles.d, 0.02,
@@ -138,6 +150,10 @@ def main() -> int:
         "split_s": {"B": split_b, "C": split_c},
         "ratio_B_over_A": results["coupled_120"] / results["pimpleFoam"],
         "ratio_B1_oneWay_over_A": results["coupled_120_oneWay"] / results["pimpleFoam"],
+        "ratio_B2_timeDerivative_over_A": results["coupled_120_timeDerivative"] / results["pimpleFoam"],
+        "p_iterations": {name: pressure_iterations(args.out / name / "CFD")
+                         for name in ("pimpleFoam", "coupled-120", "coupled-120-oneWay",
+                                      "coupled-120-timeDerivative", "coupled-10k")},
         "ratio_C_over_A": results["coupled_10k"] / results["pimpleFoam"],
         "ratio_DEM_C_over_liggghts": split_c["tDEM"] / results["liggghts_alone_10k"],
     }

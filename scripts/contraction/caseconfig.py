@@ -137,6 +137,7 @@ class Flow:
 COUPLING_MODES = ("frozenFlow", "oneWay", "twoWay")
 DRAG_MODELS = ("DallaValle", "SchillerNaumann", "DiFelice", "GidaspowErgunWenYu")
 VOID_FRACTION_MODELS = ("centre", "divided")
+DDT_ALPHA_FORMS = ("particleFlux", "timeDerivative")   # the continuity source d(alpha)/dt (Eq. 28)
 DATA_EXCHANGES = ("twoWayMPI", "twoWayFiles")
 
 
@@ -147,6 +148,7 @@ class Coupling:
     mode: str = "frozenFlow"          # the paper's dilute case: the liquid is not solved again
     drag: str = "DallaValle"          # the paper's Eq. 5-7
     void_fraction: str = "divided"
+    ddt_alpha: str = "particleFlux"   # two-way: d(alpha)/dt from the particles' volume flux, or differenced in time
     exchange: str = "twoWayMPI"
     keep_writes: int = 2              # CFD time directories kept (purgeWrite; 0: all): the latest serves a resume,
                                       # the event tables hold the particle history
@@ -360,10 +362,11 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
                         "\"\" for none)")
 
     c = _Section(source, "coupling", _table(raw, "coupling", source),
-                 {"mode", "drag", "void_fraction", "exchange", "keep_writes"})
+                 {"mode", "drag", "void_fraction", "ddt_alpha", "exchange", "keep_writes"})
     coupling = Coupling(mode=c.choice("mode", Coupling.mode, COUPLING_MODES),
                         drag=c.choice("drag", Coupling.drag, DRAG_MODELS),
                         void_fraction=c.choice("void_fraction", Coupling.void_fraction, VOID_FRACTION_MODELS),
+                        ddt_alpha=c.choice("ddt_alpha", Coupling.ddt_alpha, DDT_ALPHA_FORMS),
                         exchange=c.choice("exchange", Coupling.exchange, DATA_EXCHANGES),
                         keep_writes=c.integer("keep_writes", Coupling.keep_writes, lo=0, hi=10**9))
 

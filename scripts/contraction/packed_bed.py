@@ -68,6 +68,7 @@ def template_values(s: PackedBedSpec) -> dict[str, object]:
         "top_p_type": "fixedValue", "u_inlet": s.superficial_velocity,
         "end_time": s.cfd_steps * cfd_dt, "cfd_dt": cfd_dt, "write_every": s.cfd_steps, "np": s.np,
         "nu": s.mu / s.rho_f, "coupling_mode": "twoWay", "void_fraction_model": s.void_fraction,
+        "ddt_alpha": "particleFlux",
         "alpha_min": 0.2, "drag_model": s.drag, "interpolation": "false", "buoyancy": "false",
         "rho_fluid": s.rho_f, "gz": -9.81,
         "youngs_modulus": s.youngs_modulus, "poisson_ratio": 0.25, "rho_particle": s.rho_p, "d_min": s.d,

@@ -23,6 +23,7 @@ BAD = [
     ("flow.inlet_velocity=-2.5", "flow.inlet_velocity", "allowed"),
     ("flow.inlet_velocty=2.5", "flow.inlet_velocty", "allowed"),
     ('geometry.D1="wide"', "geometry.D1", "not a finite number"),
+    ('coupling.ddt_alpha="lagged"', "coupling.ddt_alpha", "particleFlux, timeDerivative"),
 ]
 
 

@@ -49,6 +49,7 @@ def test_dem_time_step_above_30_percent_of_rayleigh(tmp_path):
     ("couplingMode", "threeWay", "couplingMode"),
     ("dataExchangeModel", "carrierPigeon", "dataExchangeModel"),
     ("cellSearch", "octopus", "cellSearch"),
+    ("ddtAlpha", "lagged", "ddtAlpha"),
 ])
 def test_unknown_model_name(tmp_path, entry, value, family):
     cfd = prepare_settling(SPEC, tmp_path / "run")

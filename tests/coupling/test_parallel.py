@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.settling import SettlingSpec, run_settling
+from contraction.settling import SettlingSpec, approach_curve, run_settling
 
 pytestmark = [pytest.mark.openfoam, pytest.mark.mpi]
 
@@ -42,3 +42,42 @@ def test_two_way_exchange_balances_with_interpolated_liquid_velocity(runs):
         moving = np.linalg.norm(drag, axis=1) > 0
         rel = np.linalg.norm(drag + source, axis=1)[moving] / np.linalg.norm(drag, axis=1)[moving]
         assert moving.sum() > 90 and rel.max() < 1e-10
+
+
+def test_continuity_source_conserves_liquid_volume_and_moves_with_the_particle(runs):
+    """Model A's continuity source (Eq. 28) in its default form d(alpha)/dt = div(alpha_p u_p): every step it sums
+    to zero over the cells (the liquid volume is conserved) and its first moment is minus the particle volume flux,
+    sum_c x_c V_c d(alpha)/dt = -V_p v_p (exact on this uniform box; across the processor boundary as well)."""
+    h = 2.5e-3                                    # the box's cell size
+    for r in runs.values():
+        d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
+                       ndmin=2)
+        liquid_volume_source, moment, flux = d[:, 18], d[:, 19:22], d[:, 22:25]
+        scale = np.linalg.norm(flux, axis=1)
+        assert scale[0] == 0 and np.all(scale[1:] > 0)      # released from rest
+        assert np.all(np.abs(liquid_volume_source) <= 1e-12 * scale.max() / h)
+        np.testing.assert_allclose(moment, -flux, rtol=1e-9, atol=1e-12 * scale.max())
+
+
+@pytest.fixture(scope="module")
+def time_derivative_run(tmp_path_factory):
+    spec = SettlingSpec(**{**_spec(1).__dict__, "ddt_alpha": "timeDerivative"})
+    return run_settling(spec, tmp_path_factory.mktemp("timeDerivative") / "run")
+
+
+def test_the_flux_form_of_the_continuity_source_keeps_the_particle_on_the_drag_law(runs, time_derivative_run):
+    """Two-way, the liquid displaced by the particle must not kick it: with d(alpha)/dt = div(alpha_p u_p) the
+    settling speed stays within 0.25 % of the drag law's approach curve (0.08 % measured). Differenced in time, the
+    void fraction jumps when the particle changes cell (at z = 10 mm here), the one-step source pushes the liquid
+    around the particle, and it leaves the curve by 1.7 % (still within the 2 % of the settling validation)."""
+    flux_form, time_form = runs[1], time_derivative_run
+    d = np.loadtxt(time_form["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
+                   ndmin=2)
+    assert np.count_nonzero(d[:, 19:22]) > 0      # the time-differenced source did act (the cell change)
+
+    def deviation(r: dict) -> float:
+        spec = SettlingSpec(**r["spec"])
+        return float(np.max(np.abs(r["v"] - approach_curve(spec, r["t"], r["alpha"]))) / r["v_terminal"])
+
+    assert deviation(flux_form) < 2.5e-3
+    assert deviation(flux_form) < deviation(time_form) < 2e-2

@@ -1,4 +1,7 @@
-// Momentum, Model A: alpha-weighted transport and stress, implicit drag source
+// Momentum, Model A: alpha-weighted transport and stress, implicit drag source.
+// The Sp term takes out alpha's own discrete rate of change (of the time and
+// convection terms), leaving alpha^n dU/dt + alpha phi . grad U whichever form
+// of d(alpha)/dt the continuity equation uses.
 tmp<volScalarField> tnuEff(turbulence->nuEff());
 
 fvVectorMatrix UEqn

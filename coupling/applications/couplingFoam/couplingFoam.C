@@ -15,7 +15,10 @@ Description
 
     with alpha the void fraction and S_p the particle-liquid momentum source
     (implicit drag, equal and opposite to the drag on the particles). The
-    cloud (libcfdemCloud) runs the DEM every CFD step for N DEM steps.
+    cloud (libcfdemCloud) runs the DEM every CFD step for N DEM steps and
+    provides d(alpha)/dt of the continuity equation (couplingProperties
+    ddtAlpha: particleFlux, div(alpha_p u_p) from the particles' volume flux,
+    or timeDerivative).
 
     couplingMode (constant/couplingProperties):
         twoWay      the particles act on the liquid (alpha, S_p)

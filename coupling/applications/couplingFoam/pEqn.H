@@ -1,5 +1,6 @@
 // Pressure, Model A: U = HbyA - rAU alpha grad(p) and
-// d(alpha)/dt + div(alpha_f phi) = 0
+// d(alpha)/dt + div(alpha_f phi) = 0, with d(alpha)/dt the cloud's
+// continuity source (couplingProperties ddtAlpha)
 volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 
@@ -22,7 +23,7 @@ while (pimple.correctNonOrthogonal())
     (
         fvm::laplacian(alphaRAUf, p)
      ==
-        fvc::ddt(alphaL) + fvc::div(alphaf*phiHbyA)
+        particles.ddtAlpha() + fvc::div(alphaf*phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);

@@ -3,6 +3,10 @@
 #include "mathematicalConstants.H"
 #include "fvm.H"
 #include "fvc.H"
+#include "linear.H"
+#include "wallFvPatch.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
 
 #include <chrono>
 
@@ -16,6 +20,13 @@ Foam::cfdemCloud::couplingModeNames
     { couplingMode::twoWay, "twoWay" },
     { couplingMode::oneWay, "oneWay" },
     { couplingMode::frozenFlow, "frozenFlow" },
+});
+
+const Foam::Enum<Foam::cfdemCloud::ddtAlphaForm>
+Foam::cfdemCloud::ddtAlphaFormNames
+({
+    { ddtAlphaForm::particleFlux, "particleFlux" },
+    { ddtAlphaForm::timeDerivative, "timeDerivative" },
 });
 
 
@@ -41,6 +52,52 @@ namespace
         }
         return Foam::cfdemCloud::couplingModeNames[name];
     }
+
+    Foam::cfdemCloud::ddtAlphaForm readDdtAlpha(const Foam::dictionary& dict)
+    {
+        using Foam::cfdemCloud;
+        const Foam::word name
+        (
+            dict.getOrDefault<Foam::word>
+            (
+                "ddtAlpha",
+                cfdemCloud::ddtAlphaFormNames[cfdemCloud::ddtAlphaForm::particleFlux]
+            )
+        );
+        if (!cfdemCloud::ddtAlphaFormNames.found(name))
+        {
+            FatalIOErrorInFunction(dict)
+                << "couplingProperties: unknown ddtAlpha " << name
+                << "; allowed: "
+                << Foam::flatOutput(cfdemCloud::ddtAlphaFormNames.sortedToc())
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return cfdemCloud::ddtAlphaFormNames[name];
+    }
+
+    //- The particle volume flux does not cross walls; it leaves with the
+    //  particles through the other patches
+    Foam::wordList particleFluxPatchTypes(const Foam::fvMesh& mesh)
+    {
+        Foam::wordList types
+        (
+            mesh.boundary().size(),
+            Foam::zeroGradientFvPatchVectorField::typeName
+        );
+        forAll(mesh.boundary(), patchi)
+        {
+            const Foam::fvPatch& patch = mesh.boundary()[patchi];
+            if (Foam::isA<Foam::wallFvPatch>(patch))
+            {
+                types[patchi] = Foam::fixedValueFvPatchVectorField::typeName;
+            }
+            else if (Foam::polyPatch::constraintType(patch.patch().type()))
+            {
+                types[patchi] = patch.patch().type();
+            }
+        }
+        return types;
+    }
 }
 
 
@@ -61,6 +118,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         )
     ),
     mode_(readMode(properties_)),
+    ddtAlphaForm_(readDdtAlpha(properties_)),
     rhoF_(properties_.get<scalar>("rhoFluid")),
     g_(properties_.getOrDefault<vector>("g", vector(0, 0, -9.81))),
     interpolate_(properties_.getOrDefault<bool>("interpolation", true)),
@@ -80,6 +138,21 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
                  IOobject::NO_READ, IOobject::AUTO_WRITE),
         mesh_,
         dimensionedScalar("one", dimless, 1.0)
+    ),
+    Js_
+    (
+        IOobject("particleVolumeFlux", mesh_.time().timeName(), mesh_,
+                 IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh_,
+        dimensionedVector(dimVelocity, Zero),
+        particleFluxPatchTypes(mesh_)
+    ),
+    ddtAlpha_
+    (
+        IOobject("ddtAlpha", mesh_.time().timeName(), mesh_,
+                 IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh_,
+        dimensionedScalar(dimless/dimTime, Zero)
     ),
     Ksl_
     (
@@ -131,14 +204,21 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
             << "# time nTotal nLocated nOutside alphaMin"
             << " dragX dragY dragZ sourceX sourceY sourceZ balanceRelErr"
             << " intervalDriftRel particleVolumeInCells particleVolume"
-            << " tCFD_s tDEM_s tExchange_s" << nl;
+            << " tCFD_s tDEM_s tExchange_s"
+            << " liquidVolumeSource ddtAlphaMomentX ddtAlphaMomentY"
+            << " ddtAlphaMomentZ particleVolumeFluxX particleVolumeFluxY"
+            << " particleVolumeFluxZ" << nl;
         diag_().precision(12);
     }
 
     Info<< "Coupling: " << couplingModeNames[mode_] << ", "
         << nDemSteps_ << " DEM steps of " << exchange_->demDt()
-        << " s per CFD step of " << mesh_.time().deltaTValue() << " s" << nl
-        << endl;
+        << " s per CFD step of " << mesh_.time().deltaTValue() << " s";
+    if (twoWay())
+    {
+        Info<< ", d(alpha)/dt: " << ddtAlphaFormNames[ddtAlphaForm_];
+    }
+    Info<< nl << endl;
 }
 
 
@@ -330,10 +410,48 @@ void Foam::cfdemCloud::computeForces
 }
 
 
+void Foam::cfdemCloud::computeDdtAlpha(const bool first)
+{
+    if (!twoWay())
+    {
+        return;
+    }
+    if (ddtAlphaForm_ == ddtAlphaForm::particleFlux)
+    {
+        // d(alpha)/dt = div(alpha_p u_p), the particle phase's continuity
+        Js_.primitiveFieldRef() = VUcell_/mesh_.V();
+        Js_.correctBoundaryConditions();
+        ddtAlpha_ = fvc::div(linearInterpolate(Js_) & mesh_.Sf());
+    }
+    else
+    {
+        // no earlier void fraction in the first step (nor after a resume):
+        // the particles were there before it
+        scalarField& ddt = ddtAlpha_.primitiveFieldRef();
+        if (first || alphaPrev_.size() != ddt.size())
+        {
+            ddt = 0;
+        }
+        else
+        {
+            ddt = (alpha_.primitiveField() - alphaPrev_)
+                /mesh_.time().deltaTValue();
+        }
+        alphaPrev_ = alpha_.primitiveField();
+        ddtAlpha_.correctBoundaryConditions();
+    }
+}
+
+
 void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
 {
     sourceOnLiquid_ = totalSource(U);
     const scalar alphaMin = gMin(alpha_.primitiveField());
+
+    // the continuity source: liquid volume balance and first moment
+    const scalarField ddtV(ddtAlpha_.primitiveField()*mesh_.V());
+    const scalar liquidVolumeSource = gSum(ddtV);
+    const vector moment = gSum(ddtV*mesh_.C().primitiveField());
 
     if (diag_.valid())
     {
@@ -346,7 +464,11 @@ void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
             << sourceOnLiquid_.y() << ' ' << sourceOnLiquid_.z() << ' '
             << mag(dragOnParticles_ + sourceOnLiquid_)/scale << ' '
             << driftRel_ << ' ' << volumeInCells_ << ' ' << volumeOfParticles_ << ' '
-            << tCfd_ << ' ' << tDem_ << ' ' << tExchange_ << endl;
+            << tCfd_ << ' ' << tDem_ << ' ' << tExchange_ << ' '
+            << liquidVolumeSource << ' ' << moment.x() << ' ' << moment.y()
+            << ' ' << moment.z() << ' ' << particleVolumeFlux_.x() << ' '
+            << particleVolumeFlux_.y() << ' ' << particleVolumeFlux_.z()
+            << endl;
     }
 }
 
@@ -405,20 +527,29 @@ void Foam::cfdemCloud::evolve
     locate();
 
     Vcell_.setSize(mesh_.nCells());
-    voidFraction_->particleVolume(x_, r_, cells_, owned_, search_, Vcell_);
+    VUcell_.setSize(mesh_.nCells());
+    voidFraction_->particleVolume
+    (
+        x_, v_, r_, cells_, owned_, search_, Vcell_, VUcell_
+    );
     voidFraction_->voidFraction(Vcell_, alpha_);
+    computeDdtAlpha(first);
 
     // conservation of the particle volume over the cells (before the clip)
     volumeInCells_ = gSum(Vcell_);
     volumeOfParticles_ = 0;
+    particleVolumeFlux_ = Zero;
     forAll(r_, i)
     {
         if (owned_[i])
         {
-            volumeOfParticles_ += 4.0/3.0*constant::mathematical::pi*pow3(r_[i]);
+            const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r_[i]);
+            volumeOfParticles_ += Vp;
+            particleVolumeFlux_ += Vp*v_[i];
         }
     }
     reduce(volumeOfParticles_, sumOp<scalar>());
+    reduce(particleVolumeFlux_, sumOp<vector>());
 
     computeForces(U, p, nu);
     exchange_->setForces(K_, uf_, fExplicit_);

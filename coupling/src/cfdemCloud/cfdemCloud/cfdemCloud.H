@@ -19,6 +19,23 @@ Description
               S = sum_p K_p (v_p - u_f,p) / V_c
            split into an implicit part Ksl (Us - U) and an explicit
            correction for interpolating u_f (exact balance at evaluation).
+        8. two-way: the continuity source d(alpha)/dt of Model A (Eq. 28)
+
+    d(alpha)/dt (ddtAlpha):
+        particleFlux    from the particle phase's continuity, d(alpha)/dt =
+                        -d(alpha_p)/dt = div(alpha_p u_p), with the particle
+                        volume flux J_s = alpha_p u_p deposited with the void
+                        fraction's own shares (J_s = 0 on walls). It varies
+                        as smoothly as the particles move (the default).
+        timeDerivative  (alpha^n+1 - alpha^n)/dt of the deposited void
+                        fraction: it jumps whenever a particle's volume (or a
+                        share of it) moves to the next cell, and the liquid's
+                        pressure has to answer a new source pattern every
+                        step (about 40 % more pressure iterations in the
+                        contraction benchmark); zero in the first step and
+                        in the first step after a resume.
+        Both conserve the liquid volume (sum over the cells is zero with all
+        particles inside) and have the same first moment: -sum_p V_p v_p.
 
     constant/couplingProperties:
     \verbatim
@@ -27,6 +44,7 @@ Description
         voidFractionModel divided;
         dragModel         DallaValle;
         alphaMin          0.2;
+        ddtAlpha          particleFlux; // particleFlux | timeDerivative
         interpolation     true;        // cellPoint interpolation of U at the particle
         buoyancy          true;        // Archimedes force -rho_f V_p g (explicit)
         pressureGradientForce false;   // -V_p grad(p_rgh) (explicit)
@@ -66,6 +84,11 @@ public:
 
     static const Enum<couplingMode> couplingModeNames;
 
+    //- How the continuity source d(alpha)/dt is formed (see above)
+    enum class ddtAlphaForm { particleFlux, timeDerivative };
+
+    static const Enum<ddtAlphaForm> ddtAlphaFormNames;
+
 private:
 
         const fvMesh& mesh_;
@@ -73,6 +96,7 @@ private:
         IOdictionary properties_;
 
         couplingMode mode_;
+        ddtAlphaForm ddtAlphaForm_;
 
         scalar rhoF_;
         vector g_;
@@ -101,12 +125,19 @@ private:
 
         // Fields
         volScalarField alpha_;
+        //- Particle volume flux alpha_p u_p [m/s]
+        volVectorField Js_;
+        //- Continuity source d(alpha)/dt [1/s] (two-way)
+        volScalarField ddtAlpha_;
         volScalarField Ksl_;
         volVectorField Us_;
         volVectorField fCorr_;
 
         // Work space kept from step to step (no large allocation per step)
         scalarField Vcell_;
+        vectorField VUcell_;
+        //- timeDerivative: the void fraction of the previous step
+        scalarField alphaPrev_;
         //- Cells that hold a particle this step (the source terms' support)
         labelList particleCells_;
         //- u_f interpolation: kept while the liquid does not change (frozenFlow)
@@ -119,6 +150,7 @@ private:
         vector dragOnParticles_, sourceOnLiquid_;
         scalar driftRel_ = 0;
         scalar volumeInCells_ = 0;
+        vector particleVolumeFlux_ = Zero;
 
         //- Resuming from a write: the forces the DEM held at that moment
         bool resume_ = false;
@@ -134,6 +166,7 @@ private:
         void checkTimeSteps();
         void locate();
         void computeForces(const volVectorField& U, const volScalarField& p, const volScalarField& nu);
+        void computeDdtAlpha(bool first);
         void writeDiagnostics(const volVectorField& U);
 
 public:
@@ -153,6 +186,9 @@ public:
         bool twoWay() const { return mode_ == couplingMode::twoWay; }
 
         const volScalarField& alpha() const { return alpha_; }
+
+        //- Continuity source d(alpha)/dt of this step (zero unless two-way)
+        const volScalarField& ddtAlpha() const { return ddtAlpha_; }
         const volScalarField& Ksl() const { return Ksl_; }
         const volVectorField& Us() const { return Us_; }
 

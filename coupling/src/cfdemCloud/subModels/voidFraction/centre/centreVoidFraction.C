@@ -23,19 +23,24 @@ Foam::voidFractionModels::centre::centre
 void Foam::voidFractionModels::centre::particleVolume
 (
     const List<point>& x,
+    const List<vector>& v,
     const scalarField& r,
     const labelList& cells,
     const boolList& owned,
     const cellLocator&,
-    scalarField& Vcell
+    scalarField& Vcell,
+    vectorField& volumeFlux
 ) const
 {
     Vcell = 0;
+    volumeFlux = Zero;
     forAll(x, i)
     {
         if (owned[i] && cells[i] >= 0)
         {
-            Vcell[cells[i]] += 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
+            const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
+            Vcell[cells[i]] += Vp;
+            volumeFlux[cells[i]] += Vp*v[i];
         }
     }
 }

@@ -64,14 +64,17 @@ Foam::voidFractionModels::divided::divided
 void Foam::voidFractionModels::divided::particleVolume
 (
     const List<point>& x,
+    const List<vector>& v,
     const scalarField& r,
     const labelList& cells,
     const boolList& owned,
     const cellLocator& search,
-    scalarField& Vcell
+    scalarField& Vcell,
+    vectorField& volumeFlux
 ) const
 {
     Vcell = 0;
+    volumeFlux = Zero;
     const boundBox& bb = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
 
@@ -100,10 +103,11 @@ void Foam::voidFractionModels::divided::particleVolume
             if (celli >= 0)
             {
                 Vcell[celli] += share*Vp[i];
+                volumeFlux[celli] += share*Vp[i]*v[i];
                 deposited[i] += share*Vp[i];
             }
         }
     }
 
-    depositRemainder(Vp, deposited, cells, owned, Vcell);
+    depositRemainder(Vp, v, deposited, cells, owned, Vcell, volumeFlux);
 }

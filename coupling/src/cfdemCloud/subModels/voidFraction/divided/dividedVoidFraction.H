@@ -51,11 +51,13 @@ public:
     virtual void particleVolume
     (
         const List<point>& x,
+        const List<vector>& v,
         const scalarField& r,
         const labelList& cells,
         const boolList& owned,
         const cellLocator& search,
-        scalarField& Vcell
+        scalarField& Vcell,
+        vectorField& volumeFlux
     ) const;
 };
 

@@ -54,10 +54,12 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
 void Foam::voidFractionModel::depositRemainder
 (
     const scalarField& Vp,
+    const List<vector>& v,
     scalarField& depositedHere,
     const labelList& cells,
     const boolList& owned,
-    scalarField& particleVolume
+    scalarField& particleVolume,
+    vectorField& volumeFlux
 ) const
 {
     // total deposited over all ranks, per particle
@@ -68,7 +70,9 @@ void Foam::voidFractionModel::depositRemainder
     {
         if (owned[i] && cells[i] >= 0)
         {
-            particleVolume[cells[i]] += Vp[i] - depositedHere[i];
+            const scalar rest = Vp[i] - depositedHere[i];
+            particleVolume[cells[i]] += rest;
+            volumeFlux[cells[i]] += rest*v[i];
         }
     }
 }

@@ -8,6 +8,9 @@ Description
     Run-time selectable distribution of the particles' volume over the cells,
     giving the liquid volume fraction (void fraction)
         alpha = max(1 - sum_p V_p,c / V_c, alphaMin)
+    and, with the same shares, the particles' volume flux per cell
+        J_s = sum_p V_p,c v_p / V_c    (alpha_p u_p of the particle phase)
+    from which the continuity source d(alpha)/dt = div(J_s) is formed.
 
     constant/couplingProperties:
     \verbatim
@@ -42,14 +45,17 @@ protected:
         scalar alphaMin_;
 
         //- Particle volume that could not be deposited locally is handed to
-        //  the owner rank's cell (see class description)
+        //  the owner rank's cell (see class description), with its share of
+        //  the volume flux
         void depositRemainder
         (
             const scalarField& Vp,
+            const List<vector>& v,
             scalarField& depositedHere,
             const labelList& cells,
             const boolList& owned,
-            scalarField& particleVolume
+            scalarField& particleVolume,
+            vectorField& volumeFlux
         ) const;
 
 public:
@@ -87,17 +93,20 @@ public:
             return alphaMin_;
         }
 
-        //- Particle volume [m3] per cell from all particles
-        //  x, r: global arrays; cells: the local cell of each particle (-1 if
-        //  not on this rank); owned: this rank owns the particle
+        //- Particle volume [m3] and volume flux [m4/s] per cell from all
+        //  particles: Vcell = sum_p V_p,c, volumeFlux = sum_p V_p,c v_p
+        //  x, v, r: global arrays; cells: the local cell of each particle (-1
+        //  if not on this rank); owned: this rank owns the particle
         virtual void particleVolume
         (
             const List<point>& x,
+            const List<vector>& v,
             const scalarField& r,
             const labelList& cells,
             const boolList& owned,
             const cellLocator& search,
-            scalarField& Vcell
+            scalarField& Vcell,
+            vectorField& volumeFlux
         ) const = 0;
 
         //- Void fraction field from the particle volume per cell (clipped)
