@@ -32,7 +32,7 @@ DEMO_J     ?= 2
 PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000
 PAPER_J    ?= 2
 
-.PHONY: help setup test validate demo paper sweep report slurm need-study flow mesh clean
+.PHONY: help setup test validate bench demo paper sweep report slurm need-study flow mesh clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
@@ -45,6 +45,7 @@ help:
 	@echo "                           render the study and write (submit) its SLURM job array + dependent report job"
 	@echo "make test [K=expr]         all tests (or a pytest -k subset)"
 	@echo "make validate              slower validation runs (medium mesh)"
+	@echo "make bench                 coupling benchmark (medium mesh, 50 CFD steps; ~10 min): runs/bench-coupling/"
 	@echo "make flow CASE=.. RUN=.. NP=.. SET='flow.inlet_velocity=3.5 ...'   one flow case"
 	@echo "make mesh CASE=.. RUN=..   mesh and wall STLs only"
 
@@ -56,6 +57,9 @@ test: setup
 
 validate: setup
 	$(PY) -m pytest -m slow $(if $(K),-k "$(K)") $(PYTEST_ARGS)
+
+bench: setup
+	$(PY) bench/bench_coupling.py
 
 SWEEP_ARGS = $(CASE) --study $(STUDY) --runs-dir $(RUNS) --velocities $(VELOCITIES) --fluids $(FLUIDS) \
 	--repeats $(REPEATS) --seed0 $(SEED0) --preset $(PRESET) --np $(NP) $(foreach s,$(SET),--set $(s))

@@ -9,9 +9,12 @@
     D  LIGGGHTS alone (the packaged `liggghts` binary) on C's particles for the same DEM steps (its own loop
        time, the median of three runs: a 0.5 s loop varies by +-20 % from run to run here)
 
-measured side by side in one run; prints B/A, C/A and DEM-part(C)/D (targets: <= 1.10, <= 1.5, <= 1.2).
+measured side by side in one run, the variants interleaved over --repeats (medians of wall and of CPU time: on this
+2-core machine one run's wall time varies by up to 40 %); prints B/A, C/A and DEM-part(C)/D (targets: <= 1.10,
+<= 1.5, <= 1.2).
 
-    .venv/bin/python bench/bench_coupling.py [--preset medium] [--steps 50] [--out runs/bench-coupling]
+    .venv/bin/python bench/bench_coupling.py [--preset medium] [--steps 50] [--repeats 3] [--out runs/bench-coupling]
+    (make bench)
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import resource
 import shutil
 import statistics
 import subprocess
@@ -63,10 +67,13 @@ def pressure_iterations(cfd: Path) -> int:
                if "Solving for p," in line)
 
 
-def timed(fn) -> float:
+def timed(fn) -> tuple[float, float]:
+    """Wall time and CPU time (user + system of the child processes) of fn()."""
     t0 = time.perf_counter()
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     fn()
-    return time.perf_counter() - t0
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.perf_counter() - t0, (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
 
 
 def main() -> int:
@@ -74,6 +81,7 @@ def main() -> int:
     ap.add_argument("--preset", default="medium", choices=["coarse", "medium", "fine"])
     ap.add_argument("--steps", type=int, default=50, help="CFD steps of every run")
     ap.add_argument("--particles", type=int, default=10_000)
+    ap.add_argument("--repeats", type=int, default=3, help="interleaved repeats of every run (medians reported)")
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench-coupling")
     args = ap.parse_args()
 
@@ -101,61 +109,82 @@ def main() -> int:
         prepare_coupled(case, run)
         return run
 
-    results: dict[str, float] = {}
-    # A: stock pimpleFoam on the same case (no particles)
-    a = member("pimpleFoam")
-    run_foam("foamDictionary", a / "CFD", ["system/controlDict", "-entry", "application", "-set", "pimpleFoam"])
-    results["pimpleFoam"] = timed(lambda: run_foam("pimpleFoam", a / "CFD"))
-
-    # B: the paper's two layers
-    b = member("coupled-120")
-    results["coupled_120"] = timed(lambda: run_coupled(case, b))
-    b1 = member("coupled-120-oneWay")
-    run_foam("foamDictionary", b1 / "CFD", ["constant/couplingProperties", "-entry", "couplingMode", "-set", "oneWay"])
-    results["coupled_120_oneWay"] = timed(lambda: run_coupled(case, b1))
-    b2 = member("coupled-120-timeDerivative")
-    run_foam("foamDictionary", b2 / "CFD",
-             ["constant/couplingProperties", "-entry", "ddtAlpha", "-set", "timeDerivative"])
-    results["coupled_120_timeDerivative"] = timed(lambda: run_coupled(case, b2))
-    # C: 10,000 particles
-    c = member("coupled-10k")
+    n_dem = args.steps * case.dem.dem.coupling_every
     particles = lattice_particles(args.particles, case.geometry.D1, case.dem.particles.d, 0.02,
                                   case.flow.inlet_velocity)
-    render_dem(case, c, particles)
-    results["coupled_10k"] = timed(lambda: run_coupled(case, c))
-    split_c = json.loads((c / "CFD/coupled-summary.json").read_text())["wall_time_split_s"]
-    split_b = json.loads((b / "CFD/coupled-summary.json").read_text())["wall_time_split_s"]
 
-    # D: LIGGGHTS alone, same particles and DEM steps (the DEM-only input, no coupling fixes, no recorders)
-    dem = c / "DEM"
-    n_dem = args.steps * case.dem.dem.coupling_every
-    (dem / "in.bench").write_text(f"include in.dem\nrun {n_dem}\n")
+    def set_entry(run: Path, dict_file: str, entry: str, value: str) -> None:
+        run_foam("foamDictionary", run / "CFD", [dict_file, "-entry", entry, "-set", value])
+
+    def pimple(run: Path) -> None:
+        set_entry(run, "system/controlDict", "application", "pimpleFoam")
+
+    def one_way(run: Path) -> None:
+        set_entry(run, "constant/couplingProperties", "couplingMode", "oneWay")
+
+    def time_derivative(run: Path) -> None:
+        set_entry(run, "constant/couplingProperties", "ddtAlpha", "timeDerivative")
+
+    def lattice(run: Path) -> None:
+        render_dem(case, run, particles)
+
+    # name, set-up after the member's rendering, run
+    variants = [
+        ("pimpleFoam", pimple, lambda run: run_foam("pimpleFoam", run / "CFD")),    # A: stock, no particles
+        ("coupled-120", None, lambda run: run_coupled(case, run)),                  # B: the paper's two layers
+        ("coupled-120-oneWay", one_way, lambda run: run_coupled(case, run)),        # B1
+        ("coupled-120-timeDerivative", time_derivative, lambda run: run_coupled(case, run)),   # B2
+        ("coupled-10k", lattice, lambda run: run_coupled(case, run)),               # C: 10,000 particles
+    ]
+    wall: dict[str, list[float]] = {name: [] for name, _, _ in variants}
+    cpu: dict[str, list[float]] = {name: [] for name, _, _ in variants}
+    dem_part: list[float] = []
+    liggghts_loop: list[float] = []
+    liggghts_process: list[float] = []
     liggghts = shutil.which("liggghts")
-    cmd = [liggghts, "-in", "in.bench", "-screen", "log.bench.screen", "-log", "log.bench"]
-    process_s: list[float] = []
-    loop_s: list[float] = []
-    for _ in range(3):
-        process_s.append(timed(lambda: subprocess.run(cmd, cwd=dem, check=True, env=foam_env(),
-                                                      stdout=subprocess.DEVNULL)))
-        # the run's own loop time (without start-up and reading the STLs), as tDEM counts only the runs
-        loop_s.append(sum(float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
-                          if line.startswith("Loop time of")))
-    results["liggghts_alone_10k_process"] = statistics.median(process_s)
-    results["liggghts_alone_10k"] = statistics.median(loop_s)
+    # the repeats interleave the variants, so that a slow spell of the machine does not land on one of them
+    for repeat in range(args.repeats):
+        for name, setup, run in variants:
+            r = member(name)
+            if setup is not None:
+                setup(r)
+            print(f"repeat {repeat + 1}/{args.repeats}: {name} ...", flush=True)
+            w, c = timed(lambda: run(r))
+            wall[name].append(w)
+            cpu[name].append(c)
+        split_c = json.loads((args.out / "coupled-10k/CFD/coupled-summary.json").read_text())["wall_time_split_s"]
+        dem_part.append(split_c["tDEM"])
+        # D: LIGGGHTS alone, same particles and DEM steps (the DEM-only input, no coupling fixes, no recorders),
+        # its own loop time (tDEM counts only the runs too)
+        dem = args.out / "coupled-10k" / "DEM"
+        (dem / "in.bench").write_text(f"include in.dem\nrun {n_dem}\n")
+        cmd = [liggghts, "-in", "in.bench", "-screen", "log.bench.screen", "-log", "log.bench"]
+        w, _ = timed(lambda: subprocess.run(cmd, cwd=dem, check=True, env=foam_env(), stdout=subprocess.DEVNULL))
+        liggghts_process.append(w)
+        liggghts_loop.append(sum(float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
+                                 if line.startswith("Loop time of")))
+    split_b = json.loads((args.out / "coupled-120/CFD/coupled-summary.json").read_text())["wall_time_split_s"]
+
+    med = {name: statistics.median(v) for name, v in wall.items()}
+    med_cpu = {name: statistics.median(v) for name, v in cpu.items()}
+
+    def ratios(m: dict[str, float]) -> dict[str, float]:
+        a = m["pimpleFoam"]
+        return {"B_over_A": m["coupled-120"] / a, "B1_oneWay_over_A": m["coupled-120-oneWay"] / a,
+                "B2_timeDerivative_over_A": m["coupled-120-timeDerivative"] / a, "C_over_A": m["coupled-10k"] / a}
 
     report = {
         "preset": args.preset, "cells": cells, "cfd_steps": args.steps, "dem_steps": n_dem,
-        "particles": {"B": 120, "C": len(particles)}, "wall_time_s": results,
-        "liggghts_alone_10k_loop_runs_s": loop_s,
-        "split_s": {"B": split_b, "C": split_c},
-        "ratio_B_over_A": results["coupled_120"] / results["pimpleFoam"],
-        "ratio_B1_oneWay_over_A": results["coupled_120_oneWay"] / results["pimpleFoam"],
-        "ratio_B2_timeDerivative_over_A": results["coupled_120_timeDerivative"] / results["pimpleFoam"],
-        "p_iterations": {name: pressure_iterations(args.out / name / "CFD")
-                         for name in ("pimpleFoam", "coupled-120", "coupled-120-oneWay",
-                                      "coupled-120-timeDerivative", "coupled-10k")},
-        "ratio_C_over_A": results["coupled_10k"] / results["pimpleFoam"],
-        "ratio_DEM_C_over_liggghts": split_c["tDEM"] / results["liggghts_alone_10k"],
+        "repeats": args.repeats, "particles": {"B": 120, "C": len(particles)},
+        "wall_time_s": wall, "cpu_time_s": cpu, "median_wall_time_s": med, "median_cpu_time_s": med_cpu,
+        "dem_part_C_s": dem_part, "liggghts_alone_loop_s": liggghts_loop,
+        "liggghts_alone_process_s": liggghts_process,
+        "split_last_s": {"B": split_b, "C": split_c},
+        "ratios_median_wall": ratios(med),
+        "ratios_median_cpu": ratios(med_cpu),
+        "ratio_DEM_C_over_liggghts": statistics.median(dem_part) / statistics.median(liggghts_loop),
+        "p_iterations": {name: pressure_iterations(args.out / name / "CFD") for name in wall},
+        "targets": {"B_over_A": 1.10, "C_over_A": 1.5, "DEM_C_over_liggghts": 1.2},
     }
     (args.out / "bench-coupling.json").write_text(json.dumps(report, indent=2))
     print(json.dumps(report, indent=2))

@@ -557,13 +557,13 @@ void Foam::cfdemCloud::evolve
     {
         exchange_->refreshForces();
     }
-    const auto t1 = wallClock::now();
-
     writeDiagnostics(U);
+    const auto t1 = wallClock::now();
 
     exchange_->runDem(nDemSteps_);
     const auto t2 = wallClock::now();
 
+    // the diagnostics count as exchange: the DEM time is the DEM's alone
     tExchange_ += seconds(t0, t1);
     tDem_ += seconds(t1, t2);
 }
