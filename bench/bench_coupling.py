@@ -43,6 +43,9 @@ from contraction.foamrun import foam_env, run_foam  # noqa: E402
 from contraction.inlet_profile import laminar_newtonian  # noqa: E402
 
 
+VARIANTS = ("pimpleFoam", "coupled-120", "coupled-120-oneWay", "coupled-120-timeDerivative", "coupled-10k")
+
+
 def lattice_particles(n: int, D1: float, d: float, z0: float, U: float) -> list[Particle]:
     """n particles on a square lattice (spacing 1.6 d) in cross-sections of the upstream pipe from z0 on."""
     a = 1.6 * d
@@ -82,8 +85,15 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=50, help="CFD steps of every run")
     ap.add_argument("--particles", type=int, default=10_000)
     ap.add_argument("--repeats", type=int, default=3, help="interleaved repeats of every run (medians reported)")
+    ap.add_argument("--variants", default="all",
+                    help=f"comma-separated subset of {', '.join(VARIANTS)} (default all; coupled-10k brings "
+                         "LIGGGHTS alone)")
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench-coupling")
     args = ap.parse_args()
+    chosen = list(VARIANTS) if args.variants == "all" else args.variants.split(",")
+    unknown = sorted(set(chosen) - set(VARIANTS))
+    if unknown:
+        ap.error(f"--variants: unknown {', '.join(unknown)}; allowed: {', '.join(VARIANTS)}")
 
     base = args.out / "flow-base"
     overrides = [f"mesh.preset={args.preset}", "coupling.mode=twoWay", "release.distance=0.1"]
@@ -136,6 +146,8 @@ def main() -> int:
         ("coupled-120-timeDerivative", time_derivative, lambda run: run_coupled(case, run)),   # B2
         ("coupled-10k", lattice, lambda run: run_coupled(case, run)),               # C: 10,000 particles
     ]
+    assert [name for name, _, _ in variants] == list(VARIANTS)
+    variants = [v for v in variants if v[0] in chosen]
     wall: dict[str, list[float]] = {name: [] for name, _, _ in variants}
     cpu: dict[str, list[float]] = {name: [] for name, _, _ in variants}
     dem_part: list[float] = []
@@ -152,6 +164,8 @@ def main() -> int:
             w, c = timed(lambda: run(r))
             wall[name].append(w)
             cpu[name].append(c)
+        if "coupled-10k" not in wall:
+            continue
         split_c = json.loads((args.out / "coupled-10k/CFD/coupled-summary.json").read_text())["wall_time_split_s"]
         dem_part.append(split_c["tDEM"])
         # D: LIGGGHTS alone, same particles and DEM steps (the DEM-only input, no coupling fixes, no recorders),
@@ -163,15 +177,19 @@ def main() -> int:
         liggghts_process.append(w)
         liggghts_loop.append(sum(float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
                                  if line.startswith("Loop time of")))
-    split_b = json.loads((args.out / "coupled-120/CFD/coupled-summary.json").read_text())["wall_time_split_s"]
-
     med = {name: statistics.median(v) for name, v in wall.items()}
     med_cpu = {name: statistics.median(v) for name, v in cpu.items()}
+    labels = {"coupled-120": "B_over_A", "coupled-120-oneWay": "B1_oneWay_over_A",
+              "coupled-120-timeDerivative": "B2_timeDerivative_over_A", "coupled-10k": "C_over_A"}
 
     def ratios(m: dict[str, float]) -> dict[str, float]:
-        a = m["pimpleFoam"]
-        return {"B_over_A": m["coupled-120"] / a, "B1_oneWay_over_A": m["coupled-120-oneWay"] / a,
-                "B2_timeDerivative_over_A": m["coupled-120-timeDerivative"] / a, "C_over_A": m["coupled-10k"] / a}
+        if "pimpleFoam" not in m:
+            return {}
+        return {label: m[name] / m["pimpleFoam"] for name, label in labels.items() if name in m}
+
+    # DEM part against LIGGGHTS alone: C's DEM and D run back to back in every repeat, so their ratio per
+    # repeat cancels a slow spell of the machine that a ratio of medians does not
+    dem_per_repeat = [a / b for a, b in zip(dem_part, liggghts_loop)]
 
     report = {
         "preset": args.preset, "cells": cells, "cfd_steps": args.steps, "dem_steps": n_dem,
@@ -179,10 +197,14 @@ def main() -> int:
         "wall_time_s": wall, "cpu_time_s": cpu, "median_wall_time_s": med, "median_cpu_time_s": med_cpu,
         "dem_part_C_s": dem_part, "liggghts_alone_loop_s": liggghts_loop,
         "liggghts_alone_process_s": liggghts_process,
-        "split_last_s": {"B": split_b, "C": split_c},
+        "split_last_s": {name: json.loads((args.out / name / "CFD/coupled-summary.json").read_text())
+                         ["wall_time_split_s"] for name in wall if name != "pimpleFoam"},
         "ratios_median_wall": ratios(med),
         "ratios_median_cpu": ratios(med_cpu),
-        "ratio_DEM_C_over_liggghts": statistics.median(dem_part) / statistics.median(liggghts_loop),
+        "ratio_DEM_C_over_liggghts_per_repeat": dem_per_repeat,
+        "ratio_DEM_C_over_liggghts_paired": statistics.median(dem_per_repeat) if dem_part else None,
+        "ratio_DEM_C_over_liggghts": (statistics.median(dem_part) / statistics.median(liggghts_loop)
+                                      if dem_part else None),
         "p_iterations": {name: pressure_iterations(args.out / name / "CFD") for name in wall},
         "targets": {"B_over_A": 1.10, "C_over_A": 1.5, "DEM_C_over_liggghts": 1.2},
     }
