@@ -1,7 +1,10 @@
 """Serial and 2 MPI ranks (CFD decomposed along z, LIGGGHTS split the same way) give the same coupled
-trajectory after 100 coupling steps, two-way, with the particle migrating across the processor boundary."""
+trajectory after 100 coupling steps, two-way, with the particle migrating across the processor boundary; on the
+same runs, Model A's continuity source conserves the liquid volume and moves with the particle."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -61,7 +64,7 @@ def test_continuity_source_conserves_liquid_volume_and_moves_with_the_particle(r
 
 @pytest.fixture(scope="module")
 def time_derivative_run(tmp_path_factory):
-    spec = SettlingSpec(**{**_spec(1).__dict__, "ddt_alpha": "timeDerivative"})
+    spec = dataclasses.replace(_spec(1), ddt_alpha="timeDerivative")
     return run_settling(spec, tmp_path_factory.mktemp("timeDerivative") / "run")
 
 
