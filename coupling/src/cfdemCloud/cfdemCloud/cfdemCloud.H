@@ -31,11 +31,12 @@ Description
                         fraction: it jumps whenever a particle's volume (or a
                         share of it) moves to the next cell, and the liquid's
                         pressure has to answer a new source pattern every
-                        step (about 40 % more pressure iterations in the
+                        step (1.8 x the pressure iterations in the
                         contraction benchmark); zero in the first step and
                         in the first step after a resume.
         Both conserve the liquid volume (sum over the cells is zero with all
-        particles inside) and have the same first moment: -sum_p V_p v_p.
+        particles inside); the first moment is -sum_p V_p v_p, every step
+        for particleFlux, on average over many cell changes otherwise.
 
     constant/couplingProperties:
     \verbatim
