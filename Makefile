@@ -45,7 +45,7 @@ help:
 	@echo "                           render the study and write (submit) its SLURM job array + dependent report job"
 	@echo "make test [K=expr]         all tests (or a pytest -k subset)"
 	@echo "make validate              slower validation runs (medium mesh)"
-	@echo "make bench                 coupling benchmark (medium mesh, 50 CFD steps; ~10 min): runs/bench-coupling/"
+	@echo "make bench [BENCH_ARGS=..] coupling benchmark (medium mesh, 50 CFD steps, 3 repeats; ~25 min): runs/bench-coupling/"
 	@echo "make flow CASE=.. RUN=.. NP=.. SET='flow.inlet_velocity=3.5 ...'   one flow case"
 	@echo "make mesh CASE=.. RUN=..   mesh and wall STLs only"
 
@@ -59,7 +59,7 @@ validate: setup
 	$(PY) -m pytest -m slow $(if $(K),-k "$(K)") $(PYTEST_ARGS)
 
 bench: setup
-	$(PY) bench/bench_coupling.py
+	$(PY) bench/bench_coupling.py $(BENCH_ARGS)
 
 SWEEP_ARGS = $(CASE) --study $(STUDY) --runs-dir $(RUNS) --velocities $(VELOCITIES) --fluids $(FLUIDS) \
 	--repeats $(REPEATS) --seed0 $(SEED0) --preset $(PRESET) --np $(NP) $(foreach s,$(SET),--set $(s))

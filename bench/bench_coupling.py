@@ -7,14 +7,16 @@
        and two-way with d(alpha)/dt differenced in time (B2: the layers' void fraction jumps from cell to cell)
     C  couplingFoam, two-way, 10,000 particles (a lattice filling the upstream pipe)
     D  LIGGGHTS alone (the packaged `liggghts` binary) on C's particles for the same DEM steps (its own loop
-       time, the median of three runs: a 0.5 s loop varies by +-20 % from run to run here)
+       time), run right after C in every repeat: the DEM ratio is reported per repeat, as the median of those
+       paired ratios, and as the ratio of the medians
 
 measured side by side in one run, the variants interleaved over --repeats (medians of wall and of CPU time: on this
 2-core machine one run's wall time varies by up to 40 %); prints B/A, C/A and DEM-part(C)/D (targets: <= 1.10,
 <= 1.5, <= 1.2).
 
-    .venv/bin/python bench/bench_coupling.py [--preset medium] [--steps 50] [--repeats 3] [--out runs/bench-coupling]
-    (make bench)
+    .venv/bin/python bench/bench_coupling.py [--preset medium] [--steps 50] [--repeats 3] [--variants a,b]
+        [--out runs/bench-coupling]
+    (make bench [BENCH_ARGS="--variants coupled-10k --repeats 5"])
 """
 
 from __future__ import annotations
@@ -90,6 +92,8 @@ def main() -> int:
                          "LIGGGHTS alone)")
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench-coupling")
     args = ap.parse_args()
+    if args.repeats < 1 or args.steps < 1:
+        ap.error(f"--repeats {args.repeats} / --steps {args.steps}: allowed >= 1")
     chosen = list(VARIANTS) if args.variants == "all" else args.variants.split(",")
     unknown = sorted(set(chosen) - set(VARIANTS))
     if unknown:
@@ -153,23 +157,14 @@ def main() -> int:
     dem_part: list[float] = []
     liggghts_loop: list[float] = []
     liggghts_process: list[float] = []
-    liggghts = shutil.which("liggghts")
-    # the repeats interleave the variants, so that a slow spell of the machine does not land on one of them
-    for repeat in range(args.repeats):
-        for name, setup, run in variants:
-            r = member(name)
-            if setup is not None:
-                setup(r)
-            print(f"repeat {repeat + 1}/{args.repeats}: {name} ...", flush=True)
-            w, c = timed(lambda: run(r))
-            wall[name].append(w)
-            cpu[name].append(c)
-        if "coupled-10k" not in wall:
-            continue
+    liggghts = shutil.which("liggghts", path=foam_env()["PATH"])
+
+    def liggghts_alone() -> None:
+        """D: LIGGGHTS alone, same particles and DEM steps (the DEM-only input, no coupling fixes, no recorders),
+        its own loop time (tDEM counts only the runs too); right after C, so that the two share the machine's
+        state of the moment."""
         split_c = json.loads((args.out / "coupled-10k/CFD/coupled-summary.json").read_text())["wall_time_split_s"]
         dem_part.append(split_c["tDEM"])
-        # D: LIGGGHTS alone, same particles and DEM steps (the DEM-only input, no coupling fixes, no recorders),
-        # its own loop time (tDEM counts only the runs too)
         dem = args.out / "coupled-10k" / "DEM"
         (dem / "in.bench").write_text(f"include in.dem\nrun {n_dem}\n")
         cmd = [liggghts, "-in", "in.bench", "-screen", "log.bench.screen", "-log", "log.bench"]
@@ -177,6 +172,21 @@ def main() -> int:
         liggghts_process.append(w)
         liggghts_loop.append(sum(float(line.split()[3]) for line in (dem / "log.bench").read_text().splitlines()
                                  if line.startswith("Loop time of")))
+
+    # the repeats interleave the variants, each repeat in an order rotated by one, so that a slow spell of the
+    # machine lands neither on one variant nor on one position
+    for repeat in range(args.repeats):
+        k = repeat % len(variants)
+        for name, setup, run in variants[k:] + variants[:k]:
+            r = member(name)
+            if setup is not None:
+                setup(r)
+            print(f"repeat {repeat + 1}/{args.repeats}: {name} ...", flush=True)
+            w, c = timed(lambda: run(r))
+            wall[name].append(w)
+            cpu[name].append(c)
+            if name == "coupled-10k":
+                liggghts_alone()
     med = {name: statistics.median(v) for name, v in wall.items()}
     med_cpu = {name: statistics.median(v) for name, v in cpu.items()}
     labels = {"coupled-120": "B_over_A", "coupled-120-oneWay": "B1_oneWay_over_A",
@@ -197,7 +207,7 @@ def main() -> int:
         "wall_time_s": wall, "cpu_time_s": cpu, "median_wall_time_s": med, "median_cpu_time_s": med_cpu,
         "dem_part_C_s": dem_part, "liggghts_alone_loop_s": liggghts_loop,
         "liggghts_alone_process_s": liggghts_process,
-        "split_last_s": {name: json.loads((args.out / name / "CFD/coupled-summary.json").read_text())
+        "split_last_repeat_s": {name: json.loads((args.out / name / "CFD/coupled-summary.json").read_text())
                          ["wall_time_split_s"] for name in wall if name != "pimpleFoam"},
         "ratios_median_wall": ratios(med),
         "ratios_median_cpu": ratios(med_cpu),
@@ -205,7 +215,7 @@ def main() -> int:
         "ratio_DEM_C_over_liggghts_paired": statistics.median(dem_per_repeat) if dem_part else None,
         "ratio_DEM_C_over_liggghts": (statistics.median(dem_part) / statistics.median(liggghts_loop)
                                       if dem_part else None),
-        "p_iterations": {name: pressure_iterations(args.out / name / "CFD") for name in wall},
+        "p_iterations_last_repeat": {name: pressure_iterations(args.out / name / "CFD") for name in wall},
         "targets": {"B_over_A": 1.10, "C_over_A": 1.5, "DEM_C_over_liggghts": 1.2},
     }
     (args.out / "bench-coupling.json").write_text(json.dumps(report, indent=2))

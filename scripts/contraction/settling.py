@@ -15,7 +15,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from .caseconfig import DDT_ALPHA_FORMS
+from .caseconfig import DDT_ALPHA_FORMS, VOID_FRACTION_MODELS
 from .drag_laws import DRAG_LAWS, drag_coefficient_K
 from .foamrun import run_foam
 from .coupled_box import prepare_box_case
@@ -31,6 +31,7 @@ class SettlingSpec:
     drag: str = "DallaValle"
     coupling_mode: str = "frozenFlow"
     ddt_alpha: str = "particleFlux"
+    void_fraction: str = "centre"
     dem_dt: float = 2e-6
     dem_steps_per_cfd: int = 5
     end_time: float = 1e-3
@@ -44,6 +45,9 @@ class SettlingSpec:
     def __post_init__(self) -> None:
         if self.drag not in DRAG_LAWS:
             raise ValueError(f"settling: drag = {self.drag!r} is not known; allowed: {', '.join(DRAG_LAWS)}")
+        if self.void_fraction not in VOID_FRACTION_MODELS:
+            raise ValueError(f"settling: void_fraction = {self.void_fraction!r} is not known; "
+                             f"allowed: {', '.join(VOID_FRACTION_MODELS)}")
         if self.ddt_alpha not in DDT_ALPHA_FORMS:
             raise ValueError(f"settling: ddt_alpha = {self.ddt_alpha!r} is not known; "
                              f"allowed: {', '.join(DDT_ALPHA_FORMS)}")
@@ -96,7 +100,7 @@ def template_values(s: SettlingSpec) -> dict[str, object]:
         "u_inlet": 0.0,
         "end_time": s.end_time, "cfd_dt": s.cfd_dt, "write_every": max(1, round(s.end_time / s.cfd_dt)),
         "np": s.np, "nu": s.mu / s.rho_f,
-        "coupling_mode": s.coupling_mode, "void_fraction_model": "centre", "alpha_min": 0.2,
+        "coupling_mode": s.coupling_mode, "void_fraction_model": s.void_fraction, "alpha_min": 0.2,
         "ddt_alpha": s.ddt_alpha,
         "drag_model": s.drag, "interpolation": "true", "buoyancy": "true",
         "rho_fluid": s.rho_f, "gz": -s.g,

@@ -47,11 +47,23 @@ def test_two_way_exchange_balances_with_interpolated_liquid_velocity(runs):
         assert moving.sum() > 90 and rel.max() < 1e-10
 
 
-def test_continuity_source_conserves_liquid_volume_and_moves_with_the_particle(runs):
+@pytest.fixture(scope="module")
+def divided_runs(tmp_path_factory):
+    """The same on 1 and 2 ranks with the particle's volume and flux divided over 28 satellite points (the shares
+    found on the other rank, and the remainder handed to the owner's cell)."""
+    spec = dataclasses.replace(_spec(1), void_fraction="divided")
+    return {n: run_settling(dataclasses.replace(spec, np=n), tmp_path_factory.mktemp(f"divided{n}") / "run")
+            for n in (1, 2)}
+
+
+@pytest.mark.parametrize("model", ["centre", "divided"])
+def test_continuity_source_conserves_liquid_volume_and_moves_with_the_particle(request, model):
     """Model A's continuity source (Eq. 28) in its default form d(alpha)/dt = div(alpha_p u_p): every step it sums
     to zero over the cells (the liquid volume is conserved) and its first moment is minus the particle volume flux,
-    sum_c x_c V_c d(alpha)/dt = -V_p v_p (exact on this uniform box; across the processor boundary as well)."""
+    sum_c x_c V_c d(alpha)/dt = -V_p v_p (exact on this uniform box away from its walls; across the processor
+    boundary as well)."""
     h = 2.5e-3                                    # the box's cell size
+    runs = request.getfixturevalue("runs" if model == "centre" else "divided_runs")
     for r in runs.values():
         d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
                        ndmin=2)

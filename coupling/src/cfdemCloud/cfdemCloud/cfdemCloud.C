@@ -421,7 +421,19 @@ void Foam::cfdemCloud::computeDdtAlpha(const bool first)
         // d(alpha)/dt = div(alpha_p u_p), the particle phase's continuity
         Js_.primitiveFieldRef() = VUcell_/mesh_.V();
         Js_.correctBoundaryConditions();
-        ddtAlpha_ = fvc::div(linearInterpolate(Js_) & mesh_.Sf());
+        surfaceScalarField phiJ(linearInterpolate(Js_) & mesh_.Sf());
+        // particle volume leaves through the open patches, never enters:
+        // the inlet's particles are inserted inside the domain
+        forAll(phiJ.boundaryField(), patchi)
+        {
+            const fvPatch& patch = mesh_.boundary()[patchi];
+            if (!patch.coupled() && !isA<wallFvPatch>(patch))
+            {
+                fvsPatchScalarField& pf = phiJ.boundaryFieldRef()[patchi];
+                pf = max(pf, scalar(0));
+            }
+        }
+        ddtAlpha_ = fvc::div(phiJ);
     }
     else
     {
@@ -527,7 +539,12 @@ void Foam::cfdemCloud::evolve
     locate();
 
     Vcell_.setSize(mesh_.nCells());
-    VUcell_.setSize(mesh_.nCells());
+    // the volume flux only where the continuity source is formed from it
+    VUcell_.setSize
+    (
+        twoWay() && ddtAlphaForm_ == ddtAlphaForm::particleFlux
+      ? mesh_.nCells() : 0
+    );
     voidFraction_->particleVolume
     (
         x_, v_, r_, cells_, owned_, search_, Vcell_, VUcell_

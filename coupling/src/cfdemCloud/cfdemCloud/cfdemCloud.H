@@ -25,8 +25,11 @@ Description
         particleFlux    from the particle phase's continuity, d(alpha)/dt =
                         -d(alpha_p)/dt = div(alpha_p u_p), with the particle
                         volume flux J_s = alpha_p u_p deposited with the void
-                        fraction's own shares (J_s = 0 on walls). It varies
-                        as smoothly as the particles move (the default).
+                        fraction's own shares (J_s = 0 on walls, outflow only
+                        through the other patches). It varies as smoothly as
+                        the particles move (the default). It does not see
+                        particles inserted or deleted inside the domain, nor
+                        the alphaMin clip: timeDerivative does.
         timeDerivative  (alpha^n+1 - alpha^n)/dt of the deposited void
                         fraction: it jumps whenever a particle's volume (or a
                         share of it) moves to the next cell, and the liquid's
@@ -34,9 +37,10 @@ Description
                         step (1.8 x the pressure iterations in the
                         contraction benchmark); zero in the first step and
                         in the first step after a resume.
-        Both conserve the liquid volume (sum over the cells is zero with all
-        particles inside); the first moment is -sum_p V_p v_p, every step
-        for particleFlux, on average over many cell changes otherwise.
+        Both conserve the liquid volume (sum over the cells is zero with the
+        particles away from open patches); the first moment is -sum_p V_p v_p,
+        for particleFlux every step on a uniform mesh away from boundaries
+        (close to it elsewhere), otherwise on average over many cell changes.
 
     constant/couplingProperties:
     \verbatim

@@ -34,13 +34,17 @@ void Foam::voidFractionModels::centre::particleVolume
 {
     Vcell = 0;
     volumeFlux = Zero;
+    const bool flux = volumeFlux.size() > 0;
     forAll(x, i)
     {
         if (owned[i] && cells[i] >= 0)
         {
             const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
             Vcell[cells[i]] += Vp;
-            volumeFlux[cells[i]] += Vp*v[i];
+            if (flux)
+            {
+                volumeFlux[cells[i]] += Vp*v[i];
+            }
         }
     }
 }

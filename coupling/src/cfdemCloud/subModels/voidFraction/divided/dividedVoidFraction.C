@@ -75,6 +75,7 @@ void Foam::voidFractionModels::divided::particleVolume
 {
     Vcell = 0;
     volumeFlux = Zero;
+    const bool flux = volumeFlux.size() > 0;
     const boundBox& bb = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
 
@@ -103,7 +104,10 @@ void Foam::voidFractionModels::divided::particleVolume
             if (celli >= 0)
             {
                 Vcell[celli] += share*Vp[i];
-                volumeFlux[celli] += share*Vp[i]*v[i];
+                if (flux)
+                {
+                    volumeFlux[celli] += share*Vp[i]*v[i];
+                }
                 deposited[i] += share*Vp[i];
             }
         }

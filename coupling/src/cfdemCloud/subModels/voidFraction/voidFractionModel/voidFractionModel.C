@@ -72,7 +72,10 @@ void Foam::voidFractionModel::depositRemainder
         {
             const scalar rest = Vp[i] - depositedHere[i];
             particleVolume[cells[i]] += rest;
-            volumeFlux[cells[i]] += rest*v[i];
+            if (volumeFlux.size())
+            {
+                volumeFlux[cells[i]] += rest*v[i];
+            }
         }
     }
 }

@@ -95,6 +95,7 @@ public:
 
         //- Particle volume [m3] and volume flux [m4/s] per cell from all
         //  particles: Vcell = sum_p V_p,c, volumeFlux = sum_p V_p,c v_p
+        //  (an empty volumeFlux: the flux is not wanted)
         //  x, v, r: global arrays; cells: the local cell of each particle (-1
         //  if not on this rank); owned: this rank owns the particle
         virtual void particleVolume
