@@ -39,40 +39,31 @@ namespace
         return std::chrono::duration<double>(b - a).count();
     }
 
-    Foam::cfdemCloud::couplingMode readMode(const Foam::dictionary& dict)
+    //- A couplingProperties entry naming one of an Enum's words (default:
+    //  the entry is optional); an unknown word stops with the allowed ones
+    template<class EnumType>
+    EnumType readChoice
+    (
+        const Foam::dictionary& dict,
+        const Foam::word& key,
+        const Foam::Enum<EnumType>& names,
+        const Foam::word& defaultName = Foam::word::null
+    )
     {
-        const Foam::word name(dict.get<Foam::word>("couplingMode"));
-        if (!Foam::cfdemCloud::couplingModeNames.found(name))
-        {
-            FatalIOErrorInFunction(dict)
-                << "couplingProperties: unknown couplingMode " << name
-                << "; allowed: "
-                << Foam::flatOutput(Foam::cfdemCloud::couplingModeNames.sortedToc())
-                << Foam::exit(Foam::FatalIOError);
-        }
-        return Foam::cfdemCloud::couplingModeNames[name];
-    }
-
-    Foam::cfdemCloud::ddtAlphaForm readDdtAlpha(const Foam::dictionary& dict)
-    {
-        using Foam::cfdemCloud;
         const Foam::word name
         (
-            dict.getOrDefault<Foam::word>
-            (
-                "ddtAlpha",
-                cfdemCloud::ddtAlphaFormNames[cfdemCloud::ddtAlphaForm::particleFlux]
-            )
+            defaultName.empty()
+          ? dict.get<Foam::word>(key)
+          : dict.getOrDefault<Foam::word>(key, defaultName)
         );
-        if (!cfdemCloud::ddtAlphaFormNames.found(name))
+        if (!names.found(name))
         {
             FatalIOErrorInFunction(dict)
-                << "couplingProperties: unknown ddtAlpha " << name
-                << "; allowed: "
-                << Foam::flatOutput(cfdemCloud::ddtAlphaFormNames.sortedToc())
+                << "couplingProperties: unknown " << key << ' ' << name
+                << "; allowed: " << Foam::flatOutput(names.sortedToc())
                 << Foam::exit(Foam::FatalIOError);
         }
-        return cfdemCloud::ddtAlphaFormNames[name];
+        return names[name];
     }
 
     //- The particle volume flux does not cross walls; it leaves with the
@@ -117,8 +108,11 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
             IOobject::NO_WRITE
         )
     ),
-    mode_(readMode(properties_)),
-    ddtAlphaForm_(readDdtAlpha(properties_)),
+    mode_(readChoice(properties_, "couplingMode", couplingModeNames)),
+    ddtAlphaForm_
+    (
+        readChoice(properties_, "ddtAlpha", ddtAlphaFormNames, "particleFlux")
+    ),
     rhoF_(properties_.get<scalar>("rhoFluid")),
     g_(properties_.getOrDefault<vector>("g", vector(0, 0, -9.81))),
     interpolate_(properties_.getOrDefault<bool>("interpolation", true)),
@@ -422,14 +416,13 @@ void Foam::cfdemCloud::computeDdtAlpha(const bool first)
         Js_.primitiveFieldRef() = VUcell_/mesh_.V();
         Js_.correctBoundaryConditions();
         surfaceScalarField phiJ(linearInterpolate(Js_) & mesh_.Sf());
-        // particle volume leaves through the open patches, never enters:
-        // the inlet's particles are inserted inside the domain
-        forAll(phiJ.boundaryField(), patchi)
+        // particle volume leaves through the open patches, never enters
+        // (the inlet's particles are inserted inside the domain); on walls
+        // J_s = 0 already
+        for (fvsPatchScalarField& pf : phiJ.boundaryFieldRef())
         {
-            const fvPatch& patch = mesh_.boundary()[patchi];
-            if (!patch.coupled() && !isA<wallFvPatch>(patch))
+            if (!pf.coupled())
             {
-                fvsPatchScalarField& pf = phiJ.boundaryFieldRef()[patchi];
                 pf = max(pf, scalar(0));
             }
         }
@@ -460,10 +453,24 @@ void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
     sourceOnLiquid_ = totalSource(U);
     const scalar alphaMin = gMin(alpha_.primitiveField());
 
-    // the continuity source: liquid volume balance and first moment
-    const scalarField ddtV(ddtAlpha_.primitiveField()*mesh_.V());
-    const scalar liquidVolumeSource = gSum(ddtV);
-    const vector moment = gSum(ddtV*mesh_.C().primitiveField());
+    // the continuity source (two-way only, zero otherwise): liquid volume
+    // balance and first moment
+    scalar liquidVolumeSource = 0;
+    vector moment(Zero);
+    if (twoWay())
+    {
+        const scalarField& ddt = ddtAlpha_.primitiveField();
+        const scalarField& V = mesh_.V();
+        const vectorField& C = mesh_.C().primitiveField();
+        forAll(ddt, celli)
+        {
+            const scalar s = ddt[celli]*V[celli];
+            liquidVolumeSource += s;
+            moment += s*C[celli];
+        }
+        reduce(liquidVolumeSource, sumOp<scalar>());
+        reduce(moment, sumOp<vector>());
+    }
 
     if (diag_.valid())
     {
