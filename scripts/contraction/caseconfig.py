@@ -14,6 +14,8 @@ from dataclasses import dataclass, field, asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping
 
+from .mesh_sizing import MeshSizing
+
 if TYPE_CHECKING:
     from .demconfig import DemSpec
 
@@ -34,19 +36,24 @@ FLUIDS: dict[str, dict[str, Any]] = {
 }
 TURBULENCE_MODELS = ("laminar", "kOmegaSST", "kEpsilon")
 
-# Structured O-grid resolutions (cells per quarter circumference, radial cells inside D2 and in the annulus,
-# axial cells up- and downstream). Cell counts: coarse ~33k, medium ~200k, fine ~850k (the paper's 845,732).
+# Structured O-grid presets (scripts/contraction/mesh_sizing.py): the wall cells are physical sizes (in particle
+# diameters at the step, in D1 at the upstream wall), the presets differ in the azimuthal resolution, the growth
+# rate away from the walls and the largest axial cell. The wall sizes are the converged ones of the mesh study
+# (docs in README.md, "Mesh convergence"): the axial cell at the step is 0.3 d (0.2 mm), the radial cell at the
+# inner edge 0.5 d.
 MESH_PRESETS: dict[str, dict[str, float]] = {
-    "coarse": {"n_theta": 12, "n_r_inner": 6, "n_r_outer": 8, "n_z_up": 30, "n_z_down": 20},
-    "medium": {"n_theta": 20, "n_r_inner": 10, "n_r_outer": 14, "n_z_up": 60, "n_z_down": 50},
-    "fine": {"n_theta": 32, "n_r_inner": 16, "n_r_outer": 22, "n_z_up": 100, "n_z_down": 85},
+    "coarse": {"n_theta": 12, "growth": 1.2, "largest_cell": 0.8},
+    "medium": {"n_theta": 20, "growth": 1.15, "largest_cell": 0.4},
+    "fine": {"n_theta": 32, "growth": 1.1, "largest_cell": 0.2},
 }
 MESH_DEFAULTS: dict[str, float] = {
+    "wall_cell": 0.3,        # axial cell on both faces of the step / particle diameter
+    "edge_cell": 0.5,        # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
+    "pipe_wall_cell": 0.02,  # radial cell at the upstream pipe wall / D1
     "core_fraction": 0.35,   # half-side of the butterfly core square / (D2/2)
-    "radial_grading": 0.25,  # wall-cell size / centre-cell size in the D2 blocks (graded towards r = D2/2)
-    "annulus_grading": 0.3,  # end-cell / middle-cell size in the annulus (refined at both r = D2/2 and D1/2)
-    "axial_grading": 0.2,    # cell length at the step / cell length at the far end, both pipes
 }
+#: the largest mesh a case may ask for (cells): beyond it `check` stops before any work
+MAX_MESH_CELLS = 20_000_000
 STL_DEFAULTS: dict[str, float] = {
     "n_theta": 48,           # triangles' vertices around the circumference
     "n_z_up": 24,            # axial segments on the upstream wall, graded towards the step
@@ -76,22 +83,47 @@ class Geometry:
 
 @dataclass(frozen=True)
 class MeshSpec:
+    """The O-grid's sizing as given (wall sizes relative to the particle diameter and the pipes) and the
+    geometry it is for; :attr:`sizing` gives the lengths in metres, :attr:`counts` the cells per line."""
+
     preset: str
     n_theta: int
-    n_r_inner: int
-    n_r_outer: int
-    n_z_up: int
-    n_z_down: int
+    wall_cell: float        # in particle diameters
+    edge_cell: float        # in particle diameters
+    pipe_wall_cell: float   # in D1
+    growth: float
+    largest_cell: float     # in D2
     core_fraction: float
-    radial_grading: float
-    annulus_grading: float
-    axial_grading: float
+    particle_d: float       # m
+    geometry: Geometry = field(default_factory=Geometry, repr=False)
+
+    @property
+    def sizing(self) -> MeshSizing:
+        g = self.geometry
+        return MeshSizing(n_theta=self.n_theta, wall_cell=self.wall_cell * self.particle_d,
+                          edge_cell=self.edge_cell * self.particle_d, pipe_wall_cell=self.pipe_wall_cell * g.D1,
+                          growth=self.growth, largest_cell=self.largest_cell * g.D2,
+                          core_fraction=self.core_fraction)
+
+    @property
+    def counts(self) -> dict[str, int]:
+        g = self.geometry
+        return self.sizing.counts(g.D1, g.D2, g.L1, g.L2)
 
     @property
     def cells(self) -> int:
-        nt = 4 * self.n_theta
-        inner = self.n_theta**2 + nt * self.n_r_inner
-        return (inner + nt * self.n_r_outer) * self.n_z_up + inner * self.n_z_down
+        g = self.geometry
+        return self.sizing.cells(g.D1, g.D2, g.L1, g.L2)
+
+    def summary(self) -> dict[str, Any]:
+        """What run.json records of the mesh: the inputs, the sizes in metres and the cell counts."""
+        s = self.sizing
+        return {"preset": self.preset, "n_theta": self.n_theta, "wall_cell": self.wall_cell,
+                "edge_cell": self.edge_cell, "pipe_wall_cell": self.pipe_wall_cell, "growth": self.growth,
+                "largest_cell": self.largest_cell, "core_fraction": self.core_fraction,
+                "particle_d": self.particle_d, "wall_cell_m": s.wall_cell, "edge_cell_m": s.edge_cell,
+                "pipe_wall_cell_m": s.pipe_wall_cell, "largest_cell_m": s.largest_cell, **self.counts,
+                "cells": self.cells}
 
 
 @dataclass(frozen=True)
@@ -136,7 +168,8 @@ class Flow:
 
 COUPLING_MODES = ("frozenFlow", "oneWay", "twoWay")
 DRAG_MODELS = ("DallaValle", "SchillerNaumann", "DiFelice", "GidaspowErgunWenYu")
-VOID_FRACTION_MODELS = ("centre", "divided")
+VOID_FRACTION_MODELS = ("centre", "divided", "diffused")
+DEPOSIT_MODELS = ("centre", "divided")              # what `diffused` spreads
 DDT_ALPHA_FORMS = ("particleFlux", "timeDerivative")   # the continuity source d(alpha)/dt (Eq. 28)
 DATA_EXCHANGES = ("twoWayMPI", "twoWayFiles")
 
@@ -147,7 +180,10 @@ class Coupling:
 
     mode: str = "frozenFlow"          # the paper's dilute case: the liquid is not solved again
     drag: str = "DallaValle"          # the paper's Eq. 5-7
-    void_fraction: str = "divided"
+    void_fraction: str = "diffused"   # the deposit spread over `averaging_width` particle diameters: the void
+                                      # fraction and the drag do not change with cells smaller than that
+    deposit: str = "divided"          # how `diffused` deposits before it spreads
+    averaging_width: float = 3.0      # the bandwidth b of `diffused`, in particle diameters
     ddt_alpha: str = "particleFlux"   # two-way: d(alpha)/dt from the particles' volume flux, or differenced in time
     exchange: str = "twoWayMPI"
     keep_writes: int = 2              # CFD time directories kept (purgeWrite; 0: all): the latest serves a resume,
@@ -174,7 +210,7 @@ class Case:
         d = asdict(self)
         d.pop("raw")
         d["geometry"]["z_step"] = self.geometry.z_step
-        d["mesh"]["cells"] = self.mesh.cells
+        d["mesh"] = self.mesh.summary()
         return d
 
     @property
@@ -289,24 +325,6 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
     geometry = Geometry(D1=D1, D2=D2, L1=g.number("L1", Geometry.L1, lo=0.0, hi=100.0),
                         L2=g.number("L2", Geometry.L2, lo=0.0, hi=100.0))
 
-    mt = _table(raw, "mesh", source)
-    m = _Section(source, "mesh", mt, {"preset", *MESH_PRESETS["coarse"], *MESH_DEFAULTS})
-    preset = m.choice("preset", "coarse", list(MESH_PRESETS))
-    p = MESH_PRESETS[preset]
-    mesh = MeshSpec(
-        preset=preset,
-        n_theta=m.integer("n_theta", int(p["n_theta"]), lo=4, hi=400),
-        n_r_inner=m.integer("n_r_inner", int(p["n_r_inner"]), lo=1, hi=400),
-        n_r_outer=m.integer("n_r_outer", int(p["n_r_outer"]), lo=1, hi=400),
-        n_z_up=m.integer("n_z_up", int(p["n_z_up"]), lo=1, hi=5000),
-        n_z_down=m.integer("n_z_down", int(p["n_z_down"]), lo=1, hi=5000),
-        core_fraction=m.number("core_fraction", MESH_DEFAULTS["core_fraction"], lo=0.1, hi=0.6, lo_open=False,
-                               hi_open=False),
-        radial_grading=m.number("radial_grading", MESH_DEFAULTS["radial_grading"], lo=0.0, hi=1.0),
-        annulus_grading=m.number("annulus_grading", MESH_DEFAULTS["annulus_grading"], lo=0.0, hi=1.0),
-        axial_grading=m.number("axial_grading", MESH_DEFAULTS["axial_grading"], lo=0.0, hi=1.0),
-    )
-
     s = _Section(source, "stl", _table(raw, "stl", source), set(STL_DEFAULTS))
     stl = StlSpec(
         n_theta=s.integer("n_theta", int(STL_DEFAULTS["n_theta"]), lo=8, hi=2000),
@@ -362,10 +380,13 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
                         "\"\" for none)")
 
     c = _Section(source, "coupling", _table(raw, "coupling", source),
-                 {"mode", "drag", "void_fraction", "ddt_alpha", "exchange", "keep_writes"})
+                 {"mode", "drag", "void_fraction", "deposit", "averaging_width", "ddt_alpha", "exchange",
+                  "keep_writes"})
     coupling = Coupling(mode=c.choice("mode", Coupling.mode, COUPLING_MODES),
                         drag=c.choice("drag", Coupling.drag, DRAG_MODELS),
                         void_fraction=c.choice("void_fraction", Coupling.void_fraction, VOID_FRACTION_MODELS),
+                        deposit=c.choice("deposit", Coupling.deposit, DEPOSIT_MODELS),
+                        averaging_width=c.number("averaging_width", Coupling.averaging_width, lo=0.0, hi=1000.0),
                         ddt_alpha=c.choice("ddt_alpha", Coupling.ddt_alpha, DDT_ALPHA_FORMS),
                         exchange=c.choice("exchange", Coupling.exchange, DATA_EXCHANGES),
                         keep_writes=c.integer("keep_writes", Coupling.keep_writes, lo=0, hi=10**9))
@@ -375,8 +396,34 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
         raise CaseError(f"{source}: name = {name!r} must be a non-empty word without '/' or spaces")
     from .demconfig import parse_dem
     dem = parse_dem(raw, source, geometry)
+    mesh = _parse_mesh(raw, source, geometry, dem.particles.d)
     return Case(name=name, source=source, geometry=geometry, mesh=mesh, stl=stl, fluid=fluid, flow=flow, np=nprocs,
                 dem_np=dem_np, flow_cache=flow_cache, coupling=coupling, dem=dem, raw=dict(raw))
+
+
+def _parse_mesh(raw: Mapping[str, Any], source: str, geometry: Geometry, particle_d: float) -> MeshSpec:
+    m = _Section(source, "mesh", _table(raw, "mesh", source), {"preset", *MESH_PRESETS["coarse"], *MESH_DEFAULTS})
+    preset = m.choice("preset", "coarse", list(MESH_PRESETS))
+    p = MESH_PRESETS[preset]
+    mesh = MeshSpec(
+        preset=preset,
+        n_theta=m.integer("n_theta", int(p["n_theta"]), lo=4, hi=400),
+        wall_cell=m.number("wall_cell", MESH_DEFAULTS["wall_cell"], lo=0.0, hi=100.0),
+        edge_cell=m.number("edge_cell", MESH_DEFAULTS["edge_cell"], lo=0.0, hi=100.0),
+        pipe_wall_cell=m.number("pipe_wall_cell", MESH_DEFAULTS["pipe_wall_cell"], lo=0.0, hi=0.5),
+        growth=m.number("growth", p["growth"], lo=1.0, hi=2.0, lo_open=False),
+        largest_cell=m.number("largest_cell", p["largest_cell"], lo=0.0, hi=100.0),
+        core_fraction=m.number("core_fraction", MESH_DEFAULTS["core_fraction"], lo=0.1, hi=0.6, lo_open=False,
+                               hi_open=False),
+        particle_d=particle_d, geometry=geometry)
+    try:
+        cells = mesh.cells
+    except ValueError:
+        cells = MAX_MESH_CELLS + 1
+    if cells > MAX_MESH_CELLS:
+        raise CaseError(f"{source}: [mesh] asks for more than {MAX_MESH_CELLS:,} cells (the largest mesh the "
+                        f"toolkit builds); allowed: coarser mesh.wall_cell, edge_cell, n_theta or a larger growth")
+    return mesh
 
 
 def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:

@@ -58,6 +58,8 @@ def coupled_values(case: Case) -> dict[str, object]:
         "keep_writes": case.coupling.keep_writes,
         "np": case.np, "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
         "void_fraction_model": case.coupling.void_fraction, "ddt_alpha": case.coupling.ddt_alpha,
+        "vf_deposit": case.coupling.deposit,
+        "vf_bandwidth": case.coupling.averaging_width * spec.particles.d,
         "drag_model": case.coupling.drag,
         "rho_fluid": case.fluid.rho, "g_cfd": " ".join(repr(c) for c in num.gravity),
         "layer_of_type": dem["layer_of_type"], "z_step": case.geometry.z_step,

@@ -7,8 +7,10 @@ Cross-section (both pipes share the inner part, so the mesh is conformal at the 
       core square   (1): the butterfly's centre
 
 The cross-section is extruded from z = 0 to z = L1 (all nine blocks) and the five inner blocks on from z = L1
-to z = L1 + L2. Cells are graded radially towards r = D2/2 (downstream wall and the inner edge of the reducing
-wall), at both ends of the annulus (upstream wall, inner edge) and axially towards the step in both pipes.
+to z = L1 + L2. The cell sizes come from ``mesh_sizing`` (physical wall sizes, bounded growth): axially the
+extrusion layers take them directly; radially the inner blocks take one geometric progression ending at
+r = D2/2 (a transfinite line's grading), and the annulus is meshed uniformly in radius and its node rings are
+then moved to the graded radii (the rings are circles, so the move keeps every face planar).
 Patches come from physical groups: inlet, outlet, upstreamWall, reducingWall, downstreamWall; written as
 MSH 2.2 ASCII for gmshToFoam.
 """
@@ -26,25 +28,32 @@ PATCHES = ("inlet", "outlet", "upstreamWall", "reducingWall", "downstreamWall")
 WALLS = ("upstreamWall", "reducingWall", "downstreamWall")
 
 
-def graded_heights(n: int, ratio: float, towards_end: bool) -> list[float]:
-    """Cumulative layer heights (0, 1] for ``n`` layers in geometric progression.
-
-    ``ratio`` = size of the smallest layer / size of the largest; the small layers sit at the end of the
-    extrusion when ``towards_end`` (else at its start).
-    """
-    if n == 1:
-        return [1.0]
-    q = ratio ** (1.0 / (n - 1))          # successive size ratio (< 1: shrinking)
-    sizes = q ** np.arange(n)
-    if not towards_end:
-        sizes = sizes[::-1]
-    cum = np.cumsum(sizes)
-    return list(cum / cum[-1])
+def cumulative(sizes: np.ndarray) -> list[float]:
+    """Cumulative fractions (0, 1] of a line's cell sizes: gmsh's extrusion ``heights``."""
+    c = np.cumsum(sizes)
+    return list(c / c[-1])
 
 
-def _progression(n_cells: int, ratio: float) -> float:
-    """gmsh 'Progression' coefficient so that the last cell is ``ratio`` times the first."""
-    return ratio ** (1.0 / max(n_cells - 1, 1))
+def _progression(sizes: np.ndarray) -> float:
+    """gmsh 'Progression' coefficient of a geometric line (each cell ``coef`` times the previous one)."""
+    return float(sizes[1] / sizes[0]) if len(sizes) > 1 else 1.0
+
+
+def _move_annulus_rings(R2: float, R1: float, z_top: float, radii: np.ndarray) -> None:
+    """Move the annulus's node rings from their uniform radii R2 + k (R1 - R2)/n to ``radii[k]``."""
+    import gmsh
+    n = len(radii) - 1
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    xyz = coords.reshape(-1, 3)
+    r = np.hypot(xyz[:, 0], xyz[:, 1])
+    dr = (R1 - R2) / n
+    ring = np.rint((r - R2) / dr).astype(int)
+    sel = (r > R2 + 0.25 * dr) & (xyz[:, 2] <= z_top + 1e-9 * z_top)
+    if not np.allclose(r[sel], R2 + ring[sel] * dr, rtol=0, atol=1e-9 * R1):
+        raise RuntimeError("annulus nodes are not on the uniform rings the grading expects")
+    for tag, (x, y, z), k, rk in zip(tags[sel], xyz[sel], ring[sel], r[sel]):
+        f = radii[k] / rk
+        gmsh.model.mesh.setNode(int(tag), [x * f, y * f, z], [])
 
 
 def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, *, verbose: bool = False) -> dict:
@@ -52,8 +61,9 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
     import gmsh
 
     R1, R2 = geometry.D1 / 2, geometry.D2 / 2
-    s = spec.core_fraction * R2
-    nt = spec.n_theta
+    sizing = spec.sizing
+    s = sizing.core_fraction * R2
+    nt = sizing.n_theta
 
     gmsh.initialize(["-noenv"], readConfigFiles=False)
     try:
@@ -82,19 +92,20 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
         mesh = gmsh.model.mesh
         for c in edge + arc2 + arc1:
             geo.mesh.setTransfiniteCurve(c, nt + 1)
+        inner_r = sizing.radial_inner(geometry.D2)
+        annulus_r = sizing.radial_annulus(geometry.D1, geometry.D2)
         for c in rad_in:  # oriented outwards: cells shrink towards r = R2
-            geo.mesh.setTransfiniteCurve(c, spec.n_r_inner + 1, "Progression",
-                                         _progression(spec.n_r_inner, spec.radial_grading))
-        for c in rad_out:  # refined at both ends (inner edge of the reducing wall, upstream pipe wall)
-            geo.mesh.setTransfiniteCurve(c, spec.n_r_outer + 1, "Bump", spec.annulus_grading)
+            geo.mesh.setTransfiniteCurve(c, len(inner_r) + 1, "Progression", _progression(inner_r))
+        for c in rad_out:  # uniform here; the rings move to the graded radii after meshing
+            geo.mesh.setTransfiniteCurve(c, len(annulus_r) + 1)
         for srf in [core_surf, *inner, *outer]:
             geo.mesh.setTransfiniteSurface(srf)
             geo.mesh.setRecombine(2, srf)
 
         # upstream pipe: all nine blocks, cells shrinking towards the step
-        up_h = graded_heights(spec.n_z_up, spec.axial_grading, towards_end=True)
+        up_h = cumulative(sizing.axial_upstream(geometry.L1))
         base = [(2, core_surf)] + [(2, t) for t in inner] + [(2, t) for t in outer]
-        ext_up = geo.extrude(base, 0, 0, geometry.L1, [1] * spec.n_z_up, up_h, recombine=True)
+        ext_up = geo.extrude(base, 0, 0, geometry.L1, [1] * len(up_h), up_h, recombine=True)
         # geo.extrude returns, per input surface: top, volume, then one lateral surface per boundary curve
         tops_up, vols_up, lateral_up = [], [], []
         i = 0
@@ -107,9 +118,9 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
         reducing_wall = tops_up[5:9]
 
         # downstream pipe: the five inner blocks, cells growing from the step
-        down_h = graded_heights(spec.n_z_down, spec.axial_grading, towards_end=False)
+        down_h = cumulative(sizing.axial_downstream(geometry.L2))
         base_down = [(2, t) for t in tops_up[0:5]]
-        ext_down = geo.extrude(base_down, 0, 0, geometry.L2, [1] * spec.n_z_down, down_h, recombine=True)
+        ext_down = geo.extrude(base_down, 0, 0, geometry.L2, [1] * len(down_h), down_h, recombine=True)
         tops_down, vols_down, lateral_down = [], [], []
         i = 0
         for _ in base_down:
@@ -132,6 +143,7 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
         gmsh.model.addPhysicalGroup(3, vols_up + vols_down, name="fluid")
 
         mesh.generate(3)
+        _move_annulus_rings(R2, R1, geometry.L1, R2 + np.concatenate([[0.0], np.cumsum(annulus_r)]))
         gmsh.option.setNumber("Mesh.MshFileVersion", 2.2)
         gmsh.option.setNumber("Mesh.Binary", 0)
         gmsh.option.setNumber("Mesh.SaveAll", 0)

@@ -15,7 +15,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from .caseconfig import DDT_ALPHA_FORMS, VOID_FRACTION_MODELS
+from .caseconfig import DDT_ALPHA_FORMS, DEPOSIT_MODELS, VOID_FRACTION_MODELS
 from .drag_laws import DRAG_LAWS, drag_coefficient_K
 from .foamrun import run_foam
 from .coupled_box import prepare_box_case
@@ -32,6 +32,8 @@ class SettlingSpec:
     coupling_mode: str = "frozenFlow"
     ddt_alpha: str = "particleFlux"
     void_fraction: str = "centre"
+    deposit: str = "divided"             # what `diffused` spreads
+    averaging_width: float = 3.0         # `diffused` bandwidth / d
     dem_dt: float = 2e-6
     dem_steps_per_cfd: int = 5
     end_time: float = 1e-3
@@ -45,6 +47,8 @@ class SettlingSpec:
     def __post_init__(self) -> None:
         if self.drag not in DRAG_LAWS:
             raise ValueError(f"settling: drag = {self.drag!r} is not known; allowed: {', '.join(DRAG_LAWS)}")
+        if self.deposit not in DEPOSIT_MODELS:
+            raise ValueError(f"settling: deposit = {self.deposit!r} is not known; allowed: {', '.join(DEPOSIT_MODELS)}")
         if self.void_fraction not in VOID_FRACTION_MODELS:
             raise ValueError(f"settling: void_fraction = {self.void_fraction!r} is not known; "
                              f"allowed: {', '.join(VOID_FRACTION_MODELS)}")
@@ -97,10 +101,11 @@ def template_values(s: SettlingSpec) -> dict[str, object]:
         "nx": nx, "ny": ny, "nz": nz,
         "bottom_type": "wall", "top_type": "wall",
         "bottom_u_type": "noSlip", "top_u_type": "noSlip", "sides_u_type": "noSlip", "top_p_type": "zeroGradient",
-        "u_inlet": 0.0,
+        "u_inlet": 0.0, "u_x": 0.0,
         "end_time": s.end_time, "cfd_dt": s.cfd_dt, "write_every": max(1, round(s.end_time / s.cfd_dt)),
         "np": s.np, "nu": s.mu / s.rho_f,
         "coupling_mode": s.coupling_mode, "void_fraction_model": s.void_fraction, "alpha_min": 0.2,
+        "vf_deposit": s.deposit, "vf_bandwidth": s.averaging_width * s.d,
         "ddt_alpha": s.ddt_alpha,
         "drag_model": s.drag, "interpolation": "true", "buoyancy": "true",
         "rho_fluid": s.rho_f, "gz": -s.g,

@@ -16,7 +16,16 @@ import meshio
 import numpy as np
 
 from .caseconfig import Geometry, StlSpec
-from .mesh import graded_heights
+
+
+def graded_heights(n: int, ratio: float, towards_end: bool) -> np.ndarray:
+    """Cumulative fractions (0, 1] of ``n`` segments in geometric progression, the smallest ``ratio`` times
+    the largest, sitting at the end of the line when ``towards_end`` (else at its start)."""
+    sizes = ratio ** (np.arange(n) / max(n - 1, 1))
+    if not towards_end:
+        sizes = sizes[::-1]
+    cum = np.cumsum(sizes)
+    return cum / cum[-1]
 
 
 def _cylinder(radius: float, z: np.ndarray, n_theta: int, theta0: float) -> tuple[np.ndarray, np.ndarray]:
@@ -58,8 +67,8 @@ def wall_surfaces(geometry: Geometry, spec: StlSpec) -> dict[str, tuple[np.ndarr
     """Points and triangles of the three walls, keyed by patch name."""
     R1, R2, L1, L2 = geometry.D1 / 2, geometry.D2 / 2, geometry.L1, geometry.L2
     theta0 = np.pi / 4  # the CFD O-grid also has vertices at 45 deg
-    z_up = np.concatenate([[0.0], L1 * np.asarray(graded_heights(spec.n_z_up, spec.axial_grading, True))])
-    z_dn = L1 + np.concatenate([[0.0], L2 * np.asarray(graded_heights(spec.n_z_down, spec.axial_grading, False))])
+    z_up = np.concatenate([[0.0], L1 * graded_heights(spec.n_z_up, spec.axial_grading, True)])
+    z_dn = L1 + np.concatenate([[0.0], L2 * graded_heights(spec.n_z_down, spec.axial_grading, False)])
     return {
         "upstreamWall": _cylinder(R1, z_up, spec.n_theta, theta0),
         "reducingWall": _annulus(R2, R1, L1, spec.n_theta, spec.n_r, theta0),

@@ -67,6 +67,11 @@ def test_power_law_rejects_newtonian_viscosity() -> None:
 def test_preset_cell_counts() -> None:
     cells = {p: parse_case({"mesh": {"preset": p}, "flow": {"inlet_velocity": 1.0}}).mesh.cells
              for p in MESH_PRESETS}
-    assert cells["coarse"] <= 40_000
-    assert 180_000 <= cells["medium"] <= 220_000
-    assert 800_000 <= cells["fine"] <= 900_000
+    assert cells["coarse"] <= 80_000
+    assert 150_000 <= cells["medium"] <= 250_000
+    assert 500_000 <= cells["fine"] <= 900_000
+
+
+def test_runaway_mesh_is_refused() -> None:
+    with pytest.raises(CaseError, match=r"mesh.*more than 20,000,000 cells.*allowed"):
+        parse_case({"mesh": {"wall_cell": 1e-6, "edge_cell": 1e-6, "growth": 1.0001}, "flow": {"inlet_velocity": 1.0}})

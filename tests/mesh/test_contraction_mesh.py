@@ -32,7 +32,7 @@ def coarse_case(tmp_path_factory, default_case):
 
 def test_cell_count_matches_preset(coarse_case):
     case, cfd, info = coarse_case
-    assert info["cells"] == case.mesh.cells <= 40_000
+    assert info["cells"] == case.mesh.cells <= 80_000
     log = (cfd / "log.checkMesh").read_text()
     assert int(re.search(r"^\s*cells:\s+(\d+)", log, re.M).group(1)) == info["cells"]
     assert re.search(r"hexahedra:\s+(\d+)", log).group(1) == str(info["cells"])
@@ -75,20 +75,32 @@ def test_patches_and_areas_within_half_percent(coarse_case):
         assert areas[name] == pytest.approx(a, rel=5e-3), name
 
 
-def test_mesh_is_graded_towards_step_and_walls(coarse_case):
-    """Axial cell length shrinks towards the reducing wall; radial cells shrink towards r = D2/2."""
+def test_wall_cells_are_the_physical_sizes(coarse_case):
+    """The cells at the step are mesh.wall_cell particle diameters long on both faces, the annulus's cell at
+    the inner edge and the D2 blocks' cell at r = D2/2 mesh.edge_cell diameters thick (the latter on the
+    block's mid-line, thinner on its diagonal), the upstream wall's cell pipe_wall_cell x D1; no cell is more
+    than mesh.growth times its neighbour along a line."""
     import numpy as np
     from foamlib import FoamFile
-    _, cfd, _ = coarse_case
+    case, cfd, _ = coarse_case
+    m, g = case.mesh, case.geometry
+    d = case.dem.particles.d
     pts = np.asarray(FoamFile(cfd / "constant/polyMesh/points")[None])
-    z = np.unique(np.round(pts[:, 2], 9))
-    up = np.diff(z[z <= 0.4 + 1e-9])
-    down = np.diff(z[z >= 0.4 - 1e-9])
-    assert up[-1] < 0.5 * up[0] and down[0] < 0.5 * down[-1]
-    ray = pts[(abs(pts[:, 2]) < 1e-12) & (abs(pts[:, 1]) < 1e-6) & (pts[:, 0] > 0)]   # theta = 0, inlet
+    z = np.unique(np.round(pts[:, 2], 10))
+    up, down = np.diff(z[z <= g.L1 + 1e-9]), np.diff(z[z >= g.L1 - 1e-9])
+    assert up[-1] == pytest.approx(m.wall_cell * d, rel=1e-3)
+    assert down[0] == pytest.approx(m.wall_cell * d, rel=1e-3)
+    tol = 1 + 1e-6
+    for cells in (up, down):
+        assert max(np.max(cells[1:] / cells[:-1]), np.max(cells[:-1] / cells[1:])) <= m.growth * tol
+    R2 = g.D2 / 2
+    ray = pts[(abs(pts[:, 2]) < 1e-12) & (abs(pts[:, 1]) < 1e-9) & (pts[:, 0] > 0)]   # theta = 0: a mid-line
     r = np.sort(ray[:, 0])
-    inner = np.diff(r[(r >= 0.35 * 0.0125 - 1e-9) & (r <= 0.0125 + 1e-9)])
-    outer = np.diff(r[r >= 0.0125 - 1e-9])
-    assert inner[-1] < 0.5 * inner[0]                 # D2 blocks: finer at r = D2/2 than at the core
-    mid = outer[len(outer) // 2]
-    assert outer[0] < 0.5 * mid and outer[-1] < 0.5 * mid   # annulus: fine at the inner edge and the wall
+    inner = np.diff(r[(r >= m.core_fraction * R2 - 1e-9) & (r <= R2 + 1e-9)])
+    outer = np.diff(r[r >= R2 - 1e-9])
+    assert inner[-1] == pytest.approx(m.edge_cell * d, rel=1e-3)
+    assert outer[0] == pytest.approx(m.edge_cell * d, rel=1e-3)
+    assert outer[-1] <= m.pipe_wall_cell * g.D1 * tol
+    for cells in (inner, outer):
+        assert max(np.max(cells[1:] / cells[:-1]), np.max(cells[:-1] / cells[1:])) <= m.growth * tol
+    assert len(inner) == m.counts["n_r_inner"] and len(outer) == m.counts["n_r_outer"]

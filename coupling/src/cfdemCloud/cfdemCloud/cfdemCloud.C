@@ -201,7 +201,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
             << " tCFD_s tDEM_s tExchange_s"
             << " liquidVolumeSource ddtAlphaMomentX ddtAlphaMomentY"
             << " ddtAlphaMomentZ particleVolumeFluxX particleVolumeFluxY"
-            << " particleVolumeFluxZ" << nl;
+            << " particleVolumeFluxZ alphaAtParticles" << nl;
         diag_().precision(12);
     }
 
@@ -351,6 +351,8 @@ void Foam::cfdemCloud::computeForces
     }
 
     vector drag(Zero);
+    scalar alphaSum = 0;
+    label nAlpha = 0;
     forAll(x_, i)
     {
         if (!owned_[i])
@@ -358,6 +360,8 @@ void Foam::cfdemCloud::computeForces
             continue;
         }
         const label c = cells_[i];
+        alphaSum += alpha_[c];
+        ++nAlpha;
         const scalar d = 2*r_[i];
         const scalar Vp = pi*pow3(d)/6;
 
@@ -401,6 +405,9 @@ void Foam::cfdemCloud::computeForces
 
     reduce(drag, sumOp<vector>());
     dragOnParticles_ = drag;
+    reduce(alphaSum, sumOp<scalar>());
+    reduce(nAlpha, sumOp<label>());
+    alphaAtParticles_ = nAlpha > 0 ? alphaSum/nAlpha : 1;
 }
 
 
@@ -487,7 +494,7 @@ void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
             << liquidVolumeSource << ' ' << moment.x() << ' ' << moment.y()
             << ' ' << moment.z() << ' ' << particleVolumeFlux_.x() << ' '
             << particleVolumeFlux_.y() << ' ' << particleVolumeFlux_.z()
-            << endl;
+            << ' ' << alphaAtParticles_ << endl;
     }
 }
 

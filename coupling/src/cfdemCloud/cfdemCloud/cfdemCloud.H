@@ -156,6 +156,8 @@ private:
         scalar driftRel_ = 0;
         scalar volumeInCells_ = 0;
         vector particleVolumeFlux_ = Zero;
+        //- Mean void fraction the drag saw at the particles (their cells)
+        scalar alphaAtParticles_ = 1;
 
         //- Resuming from a write: the forces the DEM held at that moment
         bool resume_ = false;
