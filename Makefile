@@ -32,12 +32,13 @@ DEMO_J     ?= 2
 PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000
 PAPER_J    ?= 2
 
-.PHONY: help setup test validate bench demo paper sweep report slurm need-study flow mesh clean
+.PHONY: help setup test validate bench demo paper convergence sweep report slurm need-study flow mesh clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
 	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, medium; its report"
+	@echo "make convergence           the demo's members on 3 near-wall mesh levels (ratio 1.5) x 3 seeds: runs/demo/convergence/"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
 	@echo "make report STUDY=..       aggregate the finished members into $(RUNS)/STUDY/report/"
@@ -92,6 +93,16 @@ paper: setup
 		-j $(PAPER_J); \
 	rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
+
+# make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on three mesh levels,
+# the near-wall cells 1.5 x finer from level to level starting at the preset's, 3 seeds each; runs/demo/convergence/
+# (the demo's report shows it)
+CONV_LEVELS ?= 3
+CONV_SEEDS  ?= 3
+CONV_RATIO  ?= 1.5
+convergence: setup
+	$(CONTRACTION) convergence $(CASE) --name demo --runs-dir $(RUNS) --levels $(CONV_LEVELS) --ratio $(CONV_RATIO) \
+		--seeds $(CONV_SEEDS) --preset coarse --np $(NP) $(foreach s,$(DEMO_SET) $(SET),--set $(s)) -j $(DEMO_J)
 
 flow: setup
 	$(VENV)/bin/contraction flow $(CASE) --run-dir $(RUN) --np $(NP) $(foreach s,$(SET),--set $(s))

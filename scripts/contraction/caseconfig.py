@@ -168,7 +168,7 @@ class Flow:
 
 COUPLING_MODES = ("frozenFlow", "oneWay", "twoWay")
 DRAG_MODELS = ("DallaValle", "SchillerNaumann", "DiFelice", "GidaspowErgunWenYu")
-VOID_FRACTION_MODELS = ("centre", "divided", "diffused")
+VOID_FRACTION_MODELS = ("centre", "divided", "gaussian", "diffused")
 DEPOSIT_MODELS = ("centre", "divided")              # what `diffused` spreads
 DDT_ALPHA_FORMS = ("particleFlux", "timeDerivative")   # the continuity source d(alpha)/dt (Eq. 28)
 DATA_EXCHANGES = ("twoWayMPI", "twoWayFiles")
@@ -180,10 +180,10 @@ class Coupling:
 
     mode: str = "frozenFlow"          # the paper's dilute case: the liquid is not solved again
     drag: str = "DallaValle"          # the paper's Eq. 5-7
-    void_fraction: str = "diffused"   # the deposit spread over `averaging_width` particle diameters: the void
-                                      # fraction and the drag do not change with cells smaller than that
+    void_fraction: str = "gaussian"   # the particle volume spread over `averaging_width` particle diameters: the
+                                      # void fraction and the drag do not change with cells smaller than that
     deposit: str = "divided"          # how `diffused` deposits before it spreads
-    averaging_width: float = 3.0      # the bandwidth b of `diffused`, in particle diameters
+    averaging_width: float = 3.0      # the bandwidth b of `gaussian` and `diffused`, in particle diameters
     ddt_alpha: str = "particleFlux"   # two-way: d(alpha)/dt from the particles' volume flux, or differenced in time
     exchange: str = "twoWayMPI"
     keep_writes: int = 2              # CFD time directories kept (purgeWrite; 0: all): the latest serves a resume,

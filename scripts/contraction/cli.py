@@ -7,6 +7,7 @@
     contraction sweep CASE.toml --study NAME    render and run a study (velocities x fluids x seeds), -j parallel
     contraction report --study NAME             aggregate a study's finished members into runs/NAME/report/
     contraction slurm --study NAME              SLURM job array over a study's members + dependent report job
+    contraction convergence CASE.toml --name N  mesh convergence of the wall-impact statistics (levels x seeds)
 """
 
 from __future__ import annotations

@@ -1,7 +1,8 @@
 """One particle held at a fixed position next to a wall in a prescribed uniform flow (frozen liquid): the
 void fraction the drag sees and the drag force, on boxes whose wall-normal cell size goes from several particle
-diameters to a fraction of one. The check of a void-fraction model's mesh independence (``diffused``: the
-deposit spread over a fixed physical bandwidth) against the cell-bound ``centre`` / ``divided``.
+diameters to a fraction of one. The check of a void-fraction model's mesh independence (``gaussian``,
+``diffused``: the particle volume spread over a fixed physical bandwidth) against the cell-bound ``centre`` /
+``divided``.
 
 The particle is held by its density (1e7 kg/m3: over the run the drag changes its velocity by ~1e-4 of the
 liquid's) without gravity; the liquid's velocity is the cell value (no interpolation), uniform along x, parallel
@@ -49,7 +50,7 @@ class FixedParticleSpec:
     lateral_cell: float = 1.0        # cell size along the wall / d
     lateral_size: float = 20.0       # box width / d
     height: float = 12.0             # box height / d
-    void_fraction: str = "diffused"
+    void_fraction: str = "gaussian"
     deposit: str = "divided"
     averaging_width: float = 3.0     # bandwidth / d
     cfd_steps: int = 5

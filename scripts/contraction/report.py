@@ -387,8 +387,50 @@ def metadata_section(study: Mapping[str, Any], infos: Sequence[MemberInfo], gene
     return ["## Study parameters", ""] + md_table(["", ""], rows) + [""]
 
 
+def _mesh_key(mesh: Mapping[str, Any]) -> tuple:
+    keys = ("preset", "n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction")
+    return tuple(mesh.get(k) for k in keys) + tuple(round(float(mesh.get(k, "nan")), 9)
+                                                      for k in ("wall_cell", "edge_cell"))
+
+
+def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[MemberInfo]) -> list[str]:
+    """The mesh-convergence result (``contraction convergence``, written to <study>/convergence/) for the
+    study's mesh: which level the study's mesh is, the level table and the acceptance checks."""
+    first = next((m for m in infos if m.finished), None)
+    mesh = first.run.get("mesh", {}) if first is not None and isinstance(first.run.get("mesh"), Mapping) else {}
+    lines = ["## Mesh convergence", ""]
+    if mesh:
+        lines += [f"This study's mesh: preset `{mesh.get('preset', '')}`, {fmt(mesh.get('cells'), 6)} cells, "
+                  f"axial cell at the step {fmt(mesh.get('wall_cell'))} d ({fmt(1e3 * mesh.get('wall_cell_m', 0))} "
+                  f"mm), radial cell at the inner edge {fmt(mesh.get('edge_cell'))} d.", ""]
+    if convergence is None:
+        return lines + ["No mesh-convergence study for this study (`contraction convergence CASE --name STUDY` "
+                        "writes one to `<study>/convergence/`; `make convergence` does it for the demo).", ""]
+    levels = convergence.get("levels", [])
+    same = [lv["level"] for lv in levels if mesh and lv.get("mesh") and _mesh_key(lv["mesh"]) == _mesh_key(mesh)]
+    where = (f"level L{same[0]} of the convergence study" if same else
+             "none of the convergence study's levels (judge the study's mesh by the nearest level)")
+    lines += [f"Convergence study `{convergence.get('name', '')}` ({convergence.get('seeds', '')} seed(s), "
+              f"ratio {convergence.get('ratio', '')}): this study's mesh is {where}. "
+              "The levels (first-contact means over the seeds, at the reducing wall):", ""]
+    cols = ["level", "wall_cell_d", "cells", "n_touching", "speed", "vn", "vt", "angle_deg", "crater_max_um",
+            "depth_peak_um"]
+    lines += md_table(cols, [[fmt(lv.get(c)) for c in cols] for lv in levels]) + [""]
+    acc = convergence.get("acceptance", {})
+    lines += md_table(["check", "relative difference", "tolerance", "within"],
+                      [[k, fmt(v.get("difference")), fmt(v.get("tolerance")), "yes" if v.get("within") else "no"]
+                       for k, v in acc.items()]) + [""]
+    gci = {g["quantity"]: g for g in convergence.get("gci", [])}
+    if gci:
+        lines += md_table(["quantity", "observed order p", "extrapolated", "GCI_fine21"],
+                          [[q, fmt(g.get("order")), fmt(g.get("phi_ext")), fmt(g.get("gci_fine21"))]
+                           for q, g in gci.items()]) + [""]
+    return lines
+
+
 def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claims: Sequence[Mapping[str, str]],
-                    figure_files: Sequence[str], profile_index: Sequence[Mapping[str, Any]], generated: str) -> str:
+                    figure_files: Sequence[str], profile_index: Sequence[Mapping[str, Any]], generated: str,
+                    convergence: Mapping[str, Any] | None = None) -> str:
     finished = [m for m in infos if m.finished]
     groups = ", ".join(f"{g['fluid']} u={g['inlet_velocity']:g} m/s ({len(g['runs'])} repeat(s))" for g in profile_index)
     lines = [f"# Study {study.get('study', '')}: CFD-DEM erosion of the sudden contraction", "",
@@ -396,6 +438,7 @@ def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claim
              "OpenFOAM liquid, LIGGGHTS particles, erosion-post analysis.", "",
              f"{len(finished)} of {len(infos)} members finished and are aggregated here; groups: {groups}.", ""]
     lines += metadata_section(study, infos, generated)
+    lines += convergence_section(convergence, finished)
     lines += claims_section(claims)
     lines += depth_difference_section(claims, finished)
     lines += confusion_section(finished)
@@ -453,7 +496,9 @@ def write_report(runs_dir: Path, study: str) -> Path:
         run_erosion_post(["figures", *map(str, run_dirs), "--out", str(tmp / "figures"), "--quiet"])
         claims = read_claims(tmp / "claims" / "claims.csv")
         figure_files = sorted(p.name for p in (tmp / "figures").glob("*.png"))
-        text = report_markdown(data, infos, claims, figure_files, index, generated)
+        conv_file = study_dir / "convergence" / "convergence.json"
+        convergence = json.loads(conv_file.read_text()) if conv_file.is_file() else None
+        text = report_markdown(data, infos, claims, figure_files, index, generated, convergence)
         (tmp / "report.md").write_text(text)
         (tmp / "report.html").write_text(report_html(text, f"Study {study}"))
         (tmp / "members.csv").write_text(members_csv(infos))

@@ -9,7 +9,7 @@ from pathlib import Path
 from .caseconfig import CaseError
 from .study import StudyError
 
-COMMANDS = ("sweep", "report", "slurm")
+COMMANDS = ("sweep", "report", "slurm", "convergence")
 
 
 def _study_args(p: argparse.ArgumentParser) -> None:
@@ -43,6 +43,8 @@ def add_study_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--render-only", action="store_true", help="render the members and study.json, run nothing")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    _add_convergence_command(sub)
+
     p = sub.add_parser(
         "report", help="aggregate the finished members of a study into RUNS_DIR/NAME/report/",
         description="Aggregate all finished members of a study into RUNS_DIR/NAME/report/: profiles over repeats "
@@ -71,8 +73,44 @@ def add_study_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--submit", action="store_true", help="submit with sbatch (array, then the dependent report)")
 
 
+def _add_convergence_command(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "convergence", help="mesh convergence: the members of one configuration on several near-wall mesh levels",
+        description="Run the members of CASE's configuration (its velocity and fluid, --seeds seeds) on --levels "
+        "mesh levels, each with the near-wall cells (mesh.wall_cell at the step, mesh.edge_cell at the inner edge) "
+        "--ratio times finer than the last, level 0 being the case's own mesh; then write "
+        "RUNS_DIR/NAME/convergence/: levels.csv (cells, near-wall cell size, wall time, particles touching the "
+        "reducing wall, mean first-contact speed, normal and tangential velocity and angle, largest crater depth, "
+        "peak erosion depth), profiles.csv and profiles.png (per-bin profiles per level), gci.csv (observed order "
+        "and grid convergence index, Celik et al. 2008), convergence.json and convergence.md. Each level is a "
+        "study in RUNS_DIR/NAME/convergence/levels/L<k>/ and resumes like a sweep. Exit status 0 when every level "
+        "finished, 1 when a member failed, 2 on bad input.")
+    p.add_argument("case", type=Path, help="case file (TOML), e.g. cases/contraction/case.toml")
+    p.add_argument("--name", required=True, metavar="NAME", help="outputs into RUNS_DIR/NAME/convergence/")
+    p.add_argument("--runs-dir", type=Path, default=Path("runs"), help="folder of the studies (default: runs)")
+    p.add_argument("--levels", type=int, default=3, help="mesh levels (default 3; 3 to 8)")
+    p.add_argument("--ratio", type=float, default=1.5, help="refinement ratio of the near-wall cells (default 1.5)")
+    p.add_argument("--seeds", type=int, default=3, help="seeds per level (default 3)")
+    p.add_argument("--seed0", type=int, default=1, help="first seed (default 1)")
+    p.add_argument("--preset", default=None, help="mesh preset coarse | medium | fine (default: the case file's)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                   help="override a case parameter on every level (repeatable)")
+    p.add_argument("-j", "--jobs", type=int, default=1, help="members run at the same time (default 1)")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks of each member (default 1)")
+    p.add_argument("--force", action="store_true", help="re-render levels whose parameters changed")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
 def run_study_command(args: argparse.Namespace) -> int:
     try:
+        if args.command == "convergence":
+            from .convergence import ConvergenceSpec, run_convergence
+            from .study import check_study_name
+            spec = ConvergenceSpec(name=check_study_name(args.name), case=args.case, levels=args.levels,
+                                   ratio=args.ratio, seeds=args.seeds, seed0=args.seed0, preset=args.preset,
+                                   overrides=tuple(args.overrides), np=args.np)
+            return run_convergence(spec, args.runs_dir, jobs=args.jobs, force=args.force,
+                                   progress=not args.no_progress)
         if args.command == "sweep":
             from .study import sweep, sweep_spec
             spec = sweep_spec(args.study, args.case, velocities=args.velocities, fluids=args.fluids,

@@ -1,6 +1,6 @@
 """A particle held next to a wall (surface gap d/2) in a prescribed uniform flow along the wall, frozen liquid,
-DiFelice drag (voidage factor alpha^(2 - chi)): with the ``diffused`` void fraction the void fraction the drag
-sees and the drag stay within 1 % while the wall-normal cell size goes from 3 d to 0.15 d; the particle volume
+DiFelice drag (voidage factor alpha^(2 - chi)): with the ``gaussian`` kernel or the ``diffused`` deposit (both
+of bandwidth 3 d) the void fraction the drag sees and the drag stay within 1 % while the wall-normal cell size goes from 3 d to 0.15 d; the particle volume
 in the cells equals the particle's to 1e-10 and the drag on the particle equals minus the source on the liquid.
 The cell-bound ``divided`` deposit, on the same meshes, changes the drag several-fold."""
 
@@ -15,10 +15,10 @@ pytestmark = pytest.mark.openfoam
 WALL_NORMAL_CELLS = (3.0, 1.5, 0.6, 0.3, 0.15)   # / d
 
 
-@pytest.fixture(scope="module")
-def diffused(tmp_path_factory):
-    base = FixedParticleSpec()
-    root = tmp_path_factory.mktemp("fixed")
+@pytest.fixture(scope="module", params=["gaussian", "diffused"])
+def diffused(request, tmp_path_factory):
+    base = FixedParticleSpec(void_fraction=request.param)
+    root = tmp_path_factory.mktemp(request.param)
     return {h: run_fixed_particle(with_cell(base, h), root / f"h{h}") for h in WALL_NORMAL_CELLS}
 
 
@@ -46,7 +46,8 @@ def test_cell_bound_deposit_changes_the_drag_with_the_mesh(tmp_path):
     assert fine["drag_x"] > 3 * coarse["drag_x"]
 
 
-def test_bad_diffused_settings_stop_before_the_first_step(tmp_path):
+@pytest.mark.parametrize("model", ["gaussian", "diffused"])
+def test_bad_bandwidth_stops_before_the_first_step(tmp_path, model):
     from contraction.foamrun import FoamError
     with pytest.raises(FoamError, match="bandwidth"):
-        run_fixed_particle(FixedParticleSpec(averaging_width=0.0), tmp_path / "zero")
+        run_fixed_particle(FixedParticleSpec(void_fraction=model, averaging_width=0.0), tmp_path / "zero")

@@ -9,6 +9,7 @@
 #include "zeroGradientFvPatchFields.H"
 
 #include <chrono>
+#include <limits>
 
 #include "fileExchange.H"
 
@@ -211,6 +212,12 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
     if (twoWay())
     {
         Info<< ", d(alpha)/dt: " << ddtAlphaFormNames[ddtAlphaForm_];
+    }
+    if (!voidFractionUsed())
+    {
+        Info<< nl << "Void fraction: not computed (alpha = 1): the liquid is "
+            << "not coupled back and the drag law " << drag_->type()
+            << " has no voidage factor";
     }
     Info<< nl << endl;
 }
@@ -559,15 +566,23 @@ void Foam::cfdemCloud::evolve
         twoWay() && ddtAlphaForm_ == ddtAlphaForm::particleFlux
       ? mesh_.nCells() : 0
     );
-    voidFraction_->particleVolume
-    (
-        x_, v_, r_, cells_, owned_, search_, Vcell_, VUcell_
-    );
-    voidFraction_->voidFraction(Vcell_, alpha_);
-    computeDdtAlpha(first);
-
-    // conservation of the particle volume over the cells (before the clip)
-    volumeInCells_ = gSum(Vcell_);
+    // the void fraction only where something uses it: the liquid (two-way)
+    // or the drag law's voidage factor; otherwise alpha stays 1
+    if (voidFractionUsed())
+    {
+        voidFraction_->particleVolume
+        (
+            x_, v_, r_, cells_, owned_, search_, Vcell_, VUcell_
+        );
+        voidFraction_->voidFraction(Vcell_, alpha_);
+        computeDdtAlpha(first);
+        // conservation of the particle volume over the cells (before the clip)
+        volumeInCells_ = gSum(Vcell_);
+    }
+    else
+    {
+        volumeInCells_ = std::numeric_limits<scalar>::quiet_NaN();
+    }
     volumeOfParticles_ = 0;
     particleVolumeFlux_ = Zero;
     forAll(r_, i)

@@ -192,6 +192,13 @@ public:
         //- The particles act on the liquid (two-way)
         bool twoWay() const { return mode_ == couplingMode::twoWay; }
 
+        //- The void fraction is computed: the liquid sees it (two-way) or
+        //  the drag law has a voidage factor
+        bool voidFractionUsed() const
+        {
+            return twoWay() || drag_->usesVoidFraction();
+        }
+
         const volScalarField& alpha() const { return alpha_; }
 
         //- Continuity source d(alpha)/dt of this step (zero unless two-way)

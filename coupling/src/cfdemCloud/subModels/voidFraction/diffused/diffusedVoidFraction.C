@@ -108,6 +108,9 @@ void Foam::voidFractionModels::diffused::spread(Field<Type>& perCell) const
         dimArea,
         sqr(bandwidth_)/(4*nSteps_)
     );
+    // the solver's residual line every step would swamp the run's log
+    const int printed = SolverPerformance<Type>::debug;
+    SolverPerformance<Type>::debug = 0;
     for (label step = 0; step < nSteps_; ++step)
     {
         const fieldType f0("f0", f);
@@ -120,6 +123,7 @@ void Foam::voidFractionModels::diffused::spread(Field<Type>& perCell) const
         );
         eqn.solve(solverDict_);
     }
+    SolverPerformance<Type>::debug = printed;
 
     perCell = f.primitiveField()*V;
 }
