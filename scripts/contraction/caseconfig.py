@@ -39,16 +39,16 @@ TURBULENCE_MODELS = ("laminar", "kOmegaSST", "kEpsilon")
 # Structured O-grid presets (scripts/contraction/mesh_sizing.py): the wall cells are physical sizes (in particle
 # diameters at the step, in D1 at the upstream wall), the presets differ in the azimuthal resolution, the growth
 # rate away from the walls and the largest axial cell. The wall sizes are the converged ones of the mesh study
-# (docs in README.md, "Mesh convergence"): the axial cell at the step is 0.3 d (0.2 mm), the radial cell at the
-# inner edge 0.5 d.
+# (README.md, "Mesh convergence"): the axial cell at the step is 0.2 d (0.13 mm), the radial cell at the inner
+# edge 0.35 d; at 0.3 d / 0.5 d the first-contact tangential velocity is 7 % below the finest level's.
 MESH_PRESETS: dict[str, dict[str, float]] = {
-    "coarse": {"n_theta": 12, "growth": 1.2, "largest_cell": 0.8},
+    "coarse": {"n_theta": 12, "growth": 1.22, "largest_cell": 0.8},
     "medium": {"n_theta": 20, "growth": 1.15, "largest_cell": 0.4},
     "fine": {"n_theta": 32, "growth": 1.1, "largest_cell": 0.2},
 }
 MESH_DEFAULTS: dict[str, float] = {
-    "wall_cell": 0.3,        # axial cell on both faces of the step / particle diameter
-    "edge_cell": 0.5,        # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
+    "wall_cell": 0.2,        # axial cell on both faces of the step / particle diameter
+    "edge_cell": 0.35,       # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
     "pipe_wall_cell": 0.02,  # radial cell at the upstream pipe wall / D1
     "core_fraction": 0.35,   # half-side of the butterfly core square / (D2/2)
 }

@@ -12,6 +12,11 @@ import math
 from dataclasses import asdict, dataclass
 
 
+#: below this observed order the differences do not shrink with the cell size: Richardson extrapolation (and so
+#: the GCI) is not defined (Celik et al. note that p must be reasonable, their examples lie between 0.5 and 3)
+MIN_ORDER = 0.5
+
+
 @dataclass(frozen=True)
 class GridConvergence:
     phi1: float          # finest
@@ -68,8 +73,9 @@ def grid_convergence(phi1: float, phi2: float, phi3: float, h1: float, h2: float
     behaviour = "monotone" if eps32 / eps21 > 0 else "oscillatory"
     p = observed_order(eps21, eps32, r21, r32)
     factor = r21**p - 1
-    if p <= 0 or factor <= 0 or not math.isfinite(factor):
-        return GridConvergence(phi1, phi2, phi3, r21, r32, behaviour, p, nan, e_a21, nan, nan)
+    if p < MIN_ORDER or factor <= 0 or not math.isfinite(factor):
+        # the differences do not shrink with h (noise, or not yet asymptotic): no extrapolation, no GCI
+        return GridConvergence(phi1, phi2, phi3, r21, r32, f"{behaviour}, p < {MIN_ORDER}", p, nan, e_a21, nan, nan)
     phi_ext = (r21**p * phi1 - phi2) / factor
     return GridConvergence(phi1, phi2, phi3, r21, r32, behaviour, p, phi_ext, e_a21, _rel(phi_ext, phi1),
                            1.25 * e_a21 / factor)

@@ -96,3 +96,23 @@ def test_the_flux_form_of_the_continuity_source_keeps_the_particle_on_the_drag_l
 
     assert deviation(flux_form) < 2.5e-3
     assert deviation(flux_form) < deviation(time_form) < 2e-2
+
+
+@pytest.fixture(scope="module")
+def gaussian_runs(tmp_path_factory):
+    """The same on 1 and 2 ranks with the particle's volume spread by the Gaussian kernel (bandwidth 3 mm over the
+    2.5 mm cells): the kernel straddles the processor boundary, where each rank weighs its own cells."""
+    spec = dataclasses.replace(_spec(1), void_fraction="gaussian", averaging_width=3.0)
+    return {n: run_settling(dataclasses.replace(spec, np=n), tmp_path_factory.mktemp(f"gaussian{n}") / "run")
+            for n in (1, 2)}
+
+
+def test_gaussian_kernel_two_ranks_match_serial_and_conserve_volume(gaussian_runs):
+    a, b = gaussian_runs[1], gaussian_runs[2]
+    np.testing.assert_allclose(b["z"], a["z"], rtol=1e-6)
+    np.testing.assert_allclose(b["v"], a["v"], rtol=1e-6, atol=1e-6 * abs(a["v"]).max())
+    for r in gaussian_runs.values():
+        d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
+                       ndmin=2)
+        assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
+        assert d[:, 4].min() < 1 - 1e-4          # the particle's volume is in the void fraction

@@ -38,7 +38,7 @@ def parallel(tmp_path_factory, default_case):
 
 @pytest.fixture(scope="module")
 def long_downstream(tmp_path_factory, default_case):
-    return _run(tmp_path_factory, default_case, "long", "--set", "geometry.L2=1.5", "--set", "mesh.n_z_down=40")
+    return _run(tmp_path_factory, default_case, "long", "--set", "geometry.L2=1.5", "--set", "mesh.largest_cell=1.6")
 
 
 def test_inlet_and_outlet_flux_equal(serial):

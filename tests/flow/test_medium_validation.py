@@ -17,7 +17,7 @@ def test_medium_mesh_pressure_gradients_within_three_percent(tmp_path, default_c
     require("simpleFoam", "gmshToFoam", "mpirun")
     run_dir = tmp_path / "medium"
     proc = run_contraction("flow", default_case, "--run-dir", run_dir, "--np", "2",
-                           "--set", "mesh.preset=medium", "--set", "geometry.L2=1.5", "--set", "mesh.n_z_down=80",
+                           "--set", "mesh.preset=medium", "--set", "geometry.L2=1.5", "--set", "mesh.largest_cell=1.2",
                            "--set", "flow.residual=1e-6")
     assert proc.returncode == 0, proc.stderr
     s = json.loads((run_dir / "flow" / "flow-summary.json").read_text())
