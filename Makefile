@@ -95,7 +95,7 @@ paper: setup
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
 
 # make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on three mesh levels,
-# the near-wall cells 1.5 x finer from level to level starting at the preset's, 3 seeds each; runs/demo/convergence/
+# the near-wall region 1.5 x finer from level to level starting at the preset's, 3 seeds each; runs/demo/convergence/
 # (the demo's report shows it)
 CONV_LEVELS ?= 3
 CONV_SEEDS  ?= 3

@@ -79,6 +79,7 @@ def run_fixed_particle(spec: FixedParticleSpec, run_dir: str | Path) -> dict[str
     run_foam("couplingFoam", cfd)
     diag = read_diagnostics(cfd / "postProcessing/coupling/couplingDiagnostics.dat")
     last = diag.iloc[-1]
+    # nan when the void fraction is not computed (a drag law without a voidage factor): reported as nan
     volume_error = np.max(np.abs(diag["particleVolumeInCells"] - diag["particleVolume"]) / diag["particleVolume"])
     return {"alpha": float(last["alphaAtParticles"]), "drag_x": float(last["dragX"]),
             "volume_error": float(volume_error), "balance": float(diag["balanceRelErr"].abs().max()),

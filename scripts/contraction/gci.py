@@ -41,7 +41,7 @@ def _rel(a: float, b: float) -> float:
 
 def observed_order(eps21: float, eps32: float, r21: float, r32: float, *, iterations: int = 200) -> float:
     """Celik's Eq. 3: p = |ln|eps32/eps21| + q(p)| / ln r21, q(p) = ln((r21^p - s)/(r32^p - s)), by fixed-point
-    iteration (q = 0 when the ratio is constant)."""
+    iteration (q = 0 when the ratio is constant); nan when the iteration does not settle."""
     s = math.copysign(1.0, eps32 / eps21)
     ratio = abs(eps32 / eps21)
     p = abs(math.log(ratio)) / math.log(r21)
@@ -53,7 +53,7 @@ def observed_order(eps21: float, eps32: float, r21: float, r32: float, *, iterat
         if abs(p_new - p) < 1e-12:
             return p_new
         p = p_new
-    return p
+    return p if abs(r21 - r32) < 1e-12 else math.nan
 
 
 def grid_convergence(phi1: float, phi2: float, phi3: float, h1: float, h2: float, h3: float) -> GridConvergence:
@@ -72,6 +72,8 @@ def grid_convergence(phi1: float, phi2: float, phi3: float, h1: float, h2: float
         return GridConvergence(phi1, phi2, phi3, r21, r32, "undefined", nan, nan, e_a21, nan, nan)
     behaviour = "monotone" if eps32 / eps21 > 0 else "oscillatory"
     p = observed_order(eps21, eps32, r21, r32)
+    if math.isnan(p):
+        return GridConvergence(phi1, phi2, phi3, r21, r32, f"{behaviour}, p not settled", p, nan, e_a21, nan, nan)
     factor = r21**p - 1
     if p < MIN_ORDER or factor <= 0 or not math.isfinite(factor):
         # the differences do not shrink with h (noise, or not yet asymptotic): no extrapolation, no GCI

@@ -77,8 +77,9 @@ def _add_convergence_command(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "convergence", help="mesh convergence: the members of one configuration on several near-wall mesh levels",
         description="Run the members of CASE's configuration (its velocity and fluid, --seeds seeds) on --levels "
-        "mesh levels, each with the near-wall cells (mesh.wall_cell at the step, mesh.edge_cell at the inner edge) "
-        "--ratio times finer than the last, level 0 being the case's own mesh; then write "
+        "mesh levels, each with the near-wall region (mesh.wall_cell at the step, mesh.edge_cell at the inner edge, "
+        "and the excess of mesh.growth over 1) --ratio times finer than the last, level 0 being the case's own "
+        "mesh; then write "
         "RUNS_DIR/NAME/convergence/: levels.csv (cells, near-wall cell size, wall time, particles touching the "
         "reducing wall, mean first-contact speed, normal and tangential velocity and angle, largest crater depth, "
         "peak erosion depth), profiles.csv and profiles.png (per-bin profiles per level), gci.csv (observed order "

@@ -74,7 +74,11 @@ Foam::voidFractionModels::diffused::diffused
 
 
 template<class Type>
-void Foam::voidFractionModels::diffused::spread(Field<Type>& perCell) const
+void Foam::voidFractionModels::diffused::spread
+(
+    Field<Type>& perCell,
+    const word& name
+) const
 {
     typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
 
@@ -88,7 +92,7 @@ void Foam::voidFractionModels::diffused::spread(Field<Type>& perCell) const
     (
         IOobject
         (
-            "voidFractionSpread",
+            name,
             mesh_.time().timeName(),
             mesh_,
             IOobject::NO_READ,
@@ -117,7 +121,7 @@ void Foam::voidFractionModels::diffused::spread(Field<Type>& perCell) const
         fvMatrix<Type> eqn
         (
             fvm::Sp(dimensionedScalar("one", dimless, 1.0), f)
-          - fvm::laplacian(DdTau, f, "laplacian(voidFractionSpread)")
+          - fvm::laplacian(DdTau, f, "laplacian(" + name + ")")
          ==
             f0
         );
@@ -151,12 +155,12 @@ void Foam::voidFractionModels::diffused::particleVolume
     {
         return;
     }
-    spread(Vcell);
+    spread(Vcell, "voidFractionSpreadVolume");
     Vcell = max(Vcell, scalar(0));
     Vcell *= deposited/gSum(Vcell);
 
     if (volumeFlux.size())
     {
-        spread(volumeFlux);
+        spread(volumeFlux, "voidFractionSpreadFlux");
     }
 }

@@ -66,8 +66,10 @@ class diffused
     // Private Member Functions
 
         //- Spread a per-cell field (volume or volume flux per cell)
+        //  (name: the temporary field's, distinct per quantity, since the
+        //  mesh records each solve's performance under its field's name)
         template<class Type>
-        void spread(Field<Type>& perCell) const;
+        void spread(Field<Type>& perCell, const word& name) const;
 
 public:
 

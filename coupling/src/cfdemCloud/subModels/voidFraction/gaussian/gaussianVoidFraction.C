@@ -19,7 +19,8 @@ Foam::voidFractionModels::gaussian::gaussian
 :
     voidFractionModel(dict, mesh, typeName),
     bandwidth_(coeffs_.get<scalar>("bandwidth")),
-    cutoff_(coeffs_.getOrDefault<scalar>("cutoff", 2))
+    cutoff_(coeffs_.getOrDefault<scalar>("cutoff", 2)),
+    centres_(mesh.C().primitiveField())
 {
     if (!(bandwidth_ > 0))
     {
@@ -35,7 +36,7 @@ Foam::voidFractionModels::gaussian::gaussian
             << exit(FatalIOError);
     }
 
-    const pointField& C = mesh.C().primitiveField();
+    const pointField& C = centres_;
     treeBoundBox bb(C);
     // a box a little larger than the centres (not exactly cubic: no point
     // on an octant boundary)
@@ -73,20 +74,27 @@ void Foam::voidFractionModels::gaussian::particleVolume
     volumeFlux = Zero;
     const bool flux = volumeFlux.size() > 0;
     const scalarField& V = mesh_.V();
-    const pointField& C = mesh_.C().primitiveField();
+    const pointField& C = centres_;
     const boundBox& bb = mesh_.bounds();
     const scalar reach = cutoff_*bandwidth_;
     const scalar b2 = sqr(bandwidth_);
 
-    // pass 1: the kernel's cells on this rank and their weights
+    // pass 1: the kernel's cells on this rank and their weights; whether the
+    // particle is located (on its owner) and its own cell is in the kernel
     labelListList kernelCells(x.size());
     List<scalarField> kernelWeights(x.size());
     scalarField weightSum(x.size(), Zero);
+    // 0: located nowhere, 1: own cell beyond the cutoff, 2: resolved kernel
+    scalarField kernelState(x.size(), Zero);
     forAll(x, i)
     {
         if (r[i] <= 0)
         {
             continue;
+        }
+        if (owned[i] && cells[i] >= 0)
+        {
+            kernelState[i] = 1;
         }
         const boundBox sphereBox(x[i] - vector::one*reach, x[i] + vector::one*reach);
         if (!bb.overlaps(sphereBox))
@@ -101,20 +109,26 @@ void Foam::voidFractionModels::gaussian::particleVolume
             const label c = kernelCells[i][k];
             w[k] = V[c]*exp(-magSqr(C[c] - x[i])/b2);
             weightSum[i] += w[k];
+            if (owned[i] && c == cells[i])
+            {
+                kernelState[i] = 2;
+            }
         }
     }
     Pstream::listCombineGather(weightSum, plusEqOp<scalar>());
     Pstream::listCombineScatter(weightSum);
+    Pstream::listCombineGather(kernelState, plusEqOp<scalar>());
+    Pstream::listCombineScatter(kernelState);
 
-    // pass 2: deposit; a kernel without a cell centre goes to the own cell
+    // pass 2: deposit; a kernel that misses the own cell goes to the own cell
     forAll(x, i)
     {
-        if (r[i] <= 0)
+        if (r[i] <= 0 || kernelState[i] < 0.5)
         {
             continue;
         }
         const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
-        if (weightSum[i] > 0)
+        if (kernelState[i] > 1.5 && weightSum[i] > 0)
         {
             const scalar s = Vp/weightSum[i];
             forAll(kernelCells[i], k)

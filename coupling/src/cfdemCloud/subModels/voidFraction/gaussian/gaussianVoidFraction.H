@@ -14,8 +14,10 @@ Description
     the particle, weighted by their volumes, truncated there and normalised
     over the liquid cells found: near a wall the share the wall cuts off goes
     to the liquid side, and the particle's volume is conserved to round-off.
-    A particle with no cell centre within the cutoff (cells much larger than
-    b) deposits into its own cell, where the kernel would have put it.
+    A particle whose own cell's centre lies beyond the cutoff (cells much
+    larger than b) deposits into its own cell instead, where the kernel
+    would have put most of it; a particle located on no rank (outside the
+    mesh) deposits nothing, as in the other models.
 
     Parallel: every rank sees the full particle arrays and weighs its own
     cells; the weights are summed over the ranks before the deposit, so a
@@ -58,7 +60,8 @@ class gaussian
 
         scalar cutoff_;
 
-        //- Octree of the cell centres
+        //- The cell centres (the octree refers to them) and their octree
+        const pointField centres_;
         autoPtr<indexedOctree<treeDataPoint>> tree_;
 
 public:
