@@ -49,6 +49,8 @@ MESH_PRESETS: dict[str, dict[str, float]] = {
 MESH_DEFAULTS: dict[str, float] = {
     "wall_cell": 0.2,        # axial cell on both faces of the step / particle diameter
     "edge_cell": 0.35,       # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
+    "wall_layer": 5.0,       # near-wall layer at the step and the inner edge / particle diameter ...
+    "wall_growth": 1.15,     # ... in which the cells grow by at most this
     "pipe_wall_cell": 0.02,  # radial cell at the upstream pipe wall / D1
     "core_fraction": 0.35,   # half-side of the butterfly core square / (D2/2)
 }
@@ -95,6 +97,8 @@ class MeshSpec:
     largest_cell: float     # in D2
     core_fraction: float
     particle_d: float       # m
+    wall_layer: float = 5.0     # in particle diameters
+    wall_growth: float = 1.15
     geometry: Geometry = field(default_factory=Geometry, repr=False)
 
     @property
@@ -103,7 +107,8 @@ class MeshSpec:
         return MeshSizing(n_theta=self.n_theta, wall_cell=self.wall_cell * self.particle_d,
                           edge_cell=self.edge_cell * self.particle_d, pipe_wall_cell=self.pipe_wall_cell * g.D1,
                           growth=self.growth, largest_cell=self.largest_cell * g.D2,
-                          core_fraction=self.core_fraction)
+                          core_fraction=self.core_fraction, wall_layer=self.wall_layer * self.particle_d,
+                          wall_growth=self.wall_growth)
 
     @property
     def counts(self) -> dict[str, int]:
@@ -121,6 +126,7 @@ class MeshSpec:
         return {"preset": self.preset, "n_theta": self.n_theta, "wall_cell": self.wall_cell,
                 "edge_cell": self.edge_cell, "pipe_wall_cell": self.pipe_wall_cell, "growth": self.growth,
                 "largest_cell": self.largest_cell, "core_fraction": self.core_fraction,
+                "wall_layer": self.wall_layer, "wall_growth": self.wall_growth,
                 "particle_d": self.particle_d, "wall_cell_m": s.wall_cell, "edge_cell_m": s.edge_cell,
                 "pipe_wall_cell_m": s.pipe_wall_cell, "largest_cell_m": s.largest_cell, **self.counts,
                 "cells": self.cells}
@@ -415,6 +421,8 @@ def _parse_mesh(raw: Mapping[str, Any], source: str, geometry: Geometry, particl
         largest_cell=m.number("largest_cell", p["largest_cell"], lo=0.0, hi=100.0),
         core_fraction=m.number("core_fraction", MESH_DEFAULTS["core_fraction"], lo=0.1, hi=0.6, lo_open=False,
                                hi_open=False),
+        wall_layer=m.number("wall_layer", MESH_DEFAULTS["wall_layer"], lo=0.0, hi=1000.0, lo_open=False),
+        wall_growth=m.number("wall_growth", MESH_DEFAULTS["wall_growth"], lo=1.0, hi=2.0, lo_open=False),
         particle_d=particle_d, geometry=geometry)
     try:
         cells = mesh.cells

@@ -67,7 +67,7 @@ class ConvergenceSpec:
             raise StudyError(f"--levels {self.levels}: allowed: 3 to 8 (three levels give the observed order)")
         if not (math.isfinite(self.ratio) and 1.5 <= self.ratio <= 4):
             raise StudyError(f"--ratio {self.ratio}: allowed: 1.5 to 4 (Celik et al. ask for > 1.3)")
-        for key in ("mesh.wall_cell", "mesh.edge_cell", "mesh.growth"):
+        for key in ("mesh.wall_cell", "mesh.edge_cell", "mesh.wall_growth"):
             if any(o.split("=", 1)[0].strip() == key for o in self.overrides):
                 raise StudyError(f"--set {key}: the levels set it; give the base level's in the case file")
 
@@ -77,17 +77,17 @@ def convergence_dir(runs_dir: Path, name: str) -> Path:
 
 
 def level_sizes(spec: ConvergenceSpec) -> list[tuple[float, float, float]]:
-    """(wall_cell, edge_cell, growth) of each level, level 0 = the case's own (coarsest): the wall cells (in
-    particle diameters) divided by ratio^k and the growth's excess over 1 too, so that the cell size at any
-    distance y from the wall, ~ wall_cell + (growth - 1) y, shrinks by the ratio throughout the near-wall
-    region; the largest cells (the far field) stay."""
+    """(wall_cell, edge_cell, wall_growth) of each level, level 0 = the case's own (coarsest): the wall cells
+    (in particle diameters) divided by ratio^k and the near-wall growth's excess over 1 too, so that the cell
+    size at any distance y within the near-wall layer, ~ wall_cell + (wall_growth - 1) y, shrinks by the ratio;
+    beyond the layer the cells grow as before (the far field)."""
     raw = common_raw(_level_sweep_spec(spec, 0, ()))
     try:
         mesh = parse_case(raw, str(spec.case)).mesh
     except CaseError as exc:
         raise StudyError(str(exc)) from None
-    return [(mesh.wall_cell / spec.ratio**k, mesh.edge_cell / spec.ratio**k, 1 + (mesh.growth - 1) / spec.ratio**k)
-            for k in range(spec.levels)]
+    return [(mesh.wall_cell / spec.ratio**k, mesh.edge_cell / spec.ratio**k,
+             1 + (mesh.wall_growth - 1) / spec.ratio**k) for k in range(spec.levels)]
 
 
 def _level_sweep_spec(spec: ConvergenceSpec, k: int, extra: Sequence[str]):
@@ -99,7 +99,7 @@ def level_specs(spec: ConvergenceSpec):
     out = []
     for k, (wall, edge, growth) in enumerate(level_sizes(spec)):
         out.append(_level_sweep_spec(spec, k, (f"mesh.wall_cell={wall!r}", f"mesh.edge_cell={edge!r}",
-                                               f"mesh.growth={growth!r}")))
+                                               f"mesh.wall_growth={growth!r}")))
     return out
 
 
@@ -187,7 +187,7 @@ def level_rows(spec: ConvergenceSpec, study_dirs: Sequence[Path], sizes: Sequenc
         mesh = run["mesh"]
         flow = json.loads((member_dirs[0] / "flow/flow-summary.json").read_text())
         member_wall = sum(t for d in member_dirs for s, t in step_wall_times(d).items() if s in ("dem", "coupled"))
-        row = {"level": k, "mesh": mesh, "wall_cell_d": wall, "edge_cell_d": edge, "growth": growth,
+        row = {"level": k, "mesh": mesh, "wall_cell_d": wall, "edge_cell_d": edge, "wall_growth": growth,
                "wall_cell_m": mesh["wall_cell_m"],
                "edge_cell_m": mesh["edge_cell_m"], "cells": mesh["cells"], "seeds": len(members),
                "wall_time_flow_s": flow.get("wall_time_total_s", math.nan),
@@ -260,15 +260,16 @@ def _fmt(v: Any) -> str:
 
 def markdown(result: Mapping[str, Any]) -> str:
     rows, gci, acc = result["levels"], result["gci"], result["acceptance"]
-    cols = ["level", "wall_cell_d", "edge_cell_d", "growth", "wall_cell_m", "cells", "seeds", "wall_time_flow_s",
+    cols = ["level", "wall_cell_d", "edge_cell_d", "wall_growth", "wall_cell_m", "cells", "seeds", "wall_time_flow_s",
             "wall_time_members_s", *SCALARS]
     lines = [f"# Mesh convergence: {result['name']}", "",
              f"Case `{result['case']}`, preset `{result['preset']}`, {result['seeds']} seed(s) from "
              f"{result['seed0']}, refinement ratio {result['ratio']} of the near-wall region: the wall cells "
              "(`mesh.wall_cell` axially at the step, `mesh.edge_cell` radially at the inner edge; in particle "
-             "diameters) and the growth's excess over 1 (`mesh.growth`), so that the cells at every distance from "
-             "the walls shrink by the ratio until they reach the largest cells, which stay (the far field). Level "
-             "0 is the case's own mesh; the GCI's h is the axial wall cell.", "",
+             "diameters) and the excess over 1 of the growth within the near-wall layer (`mesh.wall_growth`, over "
+             "`mesh.wall_layer` diameters), so that the cells at every distance within the layer shrink by the "
+             "ratio; beyond it the cells grow as before (the far field). Level 0 is the case's own mesh; the GCI's "
+             "h is the axial wall cell.", "",
              "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     lines += ["| " + " | ".join(_fmt(r[c]) for c in cols) + " |" for r in rows]
     lines += ["", "Grid convergence index of the three finest levels (Celik et al. 2008; p: observed order, "
@@ -311,7 +312,7 @@ def run_convergence(spec: ConvergenceSpec, runs_dir: Path, *, jobs: int = 1, for
     sizes = level_sizes(spec)
     for k, (lvl, (wall, edge, growth)) in enumerate(zip(levels, sizes)):
         echo(f"convergence {spec.name}: level L{k}, wall cell {wall:.4g} d, edge cell {edge:.4g} d, "
-             f"growth {growth:.4g}")
+             f"near-wall growth {growth:.4g}")
         rc = sweep(lvl, out / "levels", jobs=jobs, force=force, progress=progress, echo=echo)
         if rc != 0:
             echo(f"convergence {spec.name}: level L{k} did not finish (exit {rc}); rerun to resume")

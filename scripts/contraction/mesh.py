@@ -8,9 +8,10 @@ Cross-section (both pipes share the inner part, so the mesh is conformal at the 
 
 The cross-section is extruded from z = 0 to z = L1 (all nine blocks) and the five inner blocks on from z = L1
 to z = L1 + L2. The cell sizes come from ``mesh_sizing`` (physical wall sizes, bounded growth): axially the
-extrusion layers take them directly; radially the inner blocks take one geometric progression ending at
-r = D2/2 (a transfinite line's grading), and the annulus is meshed uniformly in radius and its node rings are
-then moved to the graded radii (the rings are circles, so the move keeps every face planar).
+extrusion layers take them directly; radially the blocks are meshed uniformly and their node rings then moved
+to the graded positions: in the annulus to graded radii (its rings are circles), in the inner blocks along each
+node's line between the core square and the circle r = D2/2 (the transfinite patch's rings are the blends
+(1 - t) E + t A of the two), so every face stays planar.
 Patches come from physical groups: inlet, outlet, upstreamWall, reducingWall, downstreamWall; written as
 MSH 2.2 ASCII for gmshToFoam.
 """
@@ -34,11 +35,6 @@ def cumulative(sizes: np.ndarray) -> list[float]:
     return list(c / c[-1])
 
 
-def _progression(sizes: np.ndarray) -> float:
-    """gmsh 'Progression' coefficient of a geometric line (each cell ``coef`` times the previous one)."""
-    return float(sizes[1] / sizes[0]) if len(sizes) > 1 else 1.0
-
-
 def _move_annulus_rings(R2: float, R1: float, z_top: float, radii: np.ndarray) -> None:
     """Move the annulus's node rings from their uniform radii R2 + k (R1 - R2)/n to ``radii[k]``."""
     import gmsh
@@ -54,6 +50,46 @@ def _move_annulus_rings(R2: float, R1: float, z_top: float, radii: np.ndarray) -
     for tag, (x, y, z), k, rk in zip(tags[sel], xyz[sel], ring[sel], r[sel]):
         f = radii[k] / rk
         gmsh.model.mesh.setNode(int(tag), [x * f, y * f, z], [])
+
+
+def _move_inner_rings(R2: float, s: float, nt: int, fractions: np.ndarray) -> None:
+    """Move the inner blocks' node rings from their uniform parameters t = j/m to ``fractions[j]``.
+
+    An inner block is the transfinite patch between a side of the core square E(u) and the quarter circle
+    r = R2 A(u), both uniform in u, with straight uniform radial sides: its nodes are P = (1 - t) E(u) + t A(u).
+    Each node's (u, t) is recovered from its position, and the node moved along its line to the new t."""
+    import gmsh
+    m = len(fractions) - 1
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    xyz = coords.reshape(-1, 3)
+    x, y = xyz[:, 0], xyz[:, 1]
+    r = np.hypot(x, y)
+    sel = np.flatnonzero((r < R2 * (1 - 1e-9)) & (np.maximum(abs(x), abs(y)) > s * (1 + 1e-9)))
+    phi = np.mod(np.arctan2(y[sel], x[sel]) - math.pi / 4, 2 * math.pi)
+    block = np.minimum((phi // (math.pi / 2)).astype(int), 3)
+    u = np.arange(nt + 1) / nt
+    new_xy = np.empty((len(sel), 2))
+    for k in range(4):
+        a0 = math.pi / 4 + k * math.pi / 2
+        c0 = s * math.sqrt(2) * np.array([math.cos(a0), math.sin(a0)])
+        c1 = s * math.sqrt(2) * np.array([math.cos(a0 + math.pi / 2), math.sin(a0 + math.pi / 2)])
+        E = c0[None, :] + u[:, None] * (c1 - c0)[None, :]                                   # (nt+1, 2)
+        A = R2 * np.column_stack([np.cos(a0 + u * math.pi / 2), np.sin(a0 + u * math.pi / 2)])
+        D = A - E
+        rows = np.flatnonzero(block == k)
+        P = np.column_stack([x[sel[rows]], y[sel[rows]]])                                  # (n, 2)
+        rel = P[:, None, :] - E[None, :, :]                                                # (n, nt+1, 2)
+        t = np.einsum("nik,ik->ni", rel, D) / np.einsum("ik,ik->i", D, D)[None, :]
+        resid = np.linalg.norm(rel - t[:, :, None] * D[None, :, :], axis=2)
+        i = np.argmin(resid, axis=1)
+        ti = t[np.arange(len(rows)), i]
+        j = np.rint(ti * m).astype(int)
+        if resid[np.arange(len(rows)), i].max(initial=0) > 1e-8 * R2 or np.abs(ti * m - j).max(initial=0) > 1e-6:
+            raise RuntimeError("inner-block nodes are not on the uniform lines the grading expects")
+        tn = fractions[j]
+        new_xy[rows] = (1 - tn)[:, None] * E[i] + tn[:, None] * A[i]
+    for tag, (nx, ny), z in zip(tags[sel], new_xy, xyz[sel, 2]):
+        gmsh.model.mesh.setNode(int(tag), [nx, ny, z], [])
 
 
 def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, *, verbose: bool = False) -> dict:
@@ -94,8 +130,8 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
             geo.mesh.setTransfiniteCurve(c, nt + 1)
         inner_r = sizing.radial_inner(geometry.D2)
         annulus_r = sizing.radial_annulus(geometry.D1, geometry.D2)
-        for c in rad_in:  # oriented outwards: cells shrink towards r = R2
-            geo.mesh.setTransfiniteCurve(c, len(inner_r) + 1, "Progression", _progression(inner_r))
+        for c in rad_in:  # uniform here; the rings move to the graded parameters after meshing
+            geo.mesh.setTransfiniteCurve(c, len(inner_r) + 1)
         for c in rad_out:  # uniform here; the rings move to the graded radii after meshing
             geo.mesh.setTransfiniteCurve(c, len(annulus_r) + 1)
         for srf in [core_surf, *inner, *outer]:
@@ -144,6 +180,7 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
 
         mesh.generate(3)
         _move_annulus_rings(R2, R1, geometry.L1, R2 + np.concatenate([[0.0], np.cumsum(annulus_r)]))
+        _move_inner_rings(R2, s, nt, np.concatenate([[0.0], np.cumsum(inner_r)]) / inner_r.sum())
         gmsh.option.setNumber("Mesh.MshFileVersion", 2.2)
         gmsh.option.setNumber("Mesh.Binary", 0)
         gmsh.option.setNumber("Mesh.SaveAll", 0)

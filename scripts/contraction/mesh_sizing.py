@@ -27,66 +27,71 @@ import numpy as np
 MAX_CELLS_PER_LINE = 20_000
 
 
-def _capped_sizes(n: int, first: float, last: float, growth: float, cap: float) -> np.ndarray:
-    i = np.arange(n, dtype=float)
-    with np.errstate(over="ignore"):
-        return np.minimum(np.minimum(first * growth**i, last * growth ** (n - 1 - i)), cap)
+@dataclass(frozen=True)
+class Spacing:
+    """How cells grow away from one end of a line: ``size`` at the end, by ``layer_growth`` per cell within
+    ``layer`` of it (the near-wall layer), by ``growth`` beyond."""
+
+    size: float
+    growth: float
+    layer: float = 0.0
+    layer_growth: float | None = None
+
+    def sequence(self, n: int, cap: float) -> np.ndarray:
+        """The first ``n`` cell sizes from this end, capped at ``cap``."""
+        q_in = self.growth if self.layer_growth is None else self.layer_growth
+        out = np.empty(n)
+        h, y = min(self.size, cap), 0.0
+        for i in range(n):
+            out[i] = h
+            y += h
+            if h >= cap:
+                out[i:] = cap
+                break
+            h = min(h * (q_in if y < self.layer else self.growth), cap)
+        return out
 
 
-def graded_cells(length: float, first: float, last: float, growth: float, largest: float) -> np.ndarray:
-    """Cell sizes along a line of ``length``: ``first`` at its start, ``last`` at its end, growing by at most
-    ``growth`` from cell to cell towards the middle and never above ``largest``.
+def _capped_sizes(n: int, start: np.ndarray, end: np.ndarray, cap: float) -> np.ndarray:
+    return np.minimum(np.minimum(start[:n], end[:n][::-1]), cap)
+
+
+def graded_cells(length: float, first: float | Spacing, last: float | Spacing, growth: float,
+                 largest: float) -> np.ndarray:
+    """Cell sizes along a line of ``length``: ``first`` at its start, ``last`` at its end (a size, growing by
+    ``growth``, or a :class:`Spacing` with a near-wall layer of its own growth) towards the middle and never above
+    ``largest``.
 
     The fewest cells that can span the line this way are used, and the cap is lowered until they sum to
     ``length`` exactly, so no cell is larger than asked for (the end cells may come out smaller).
     """
-    if length <= 0 or first <= 0 or last <= 0 or largest <= 0 or growth < 1:
-        raise ValueError(f"graded_cells: bad sizes length={length} first={first} last={last} "
-                         f"growth={growth} largest={largest}")
-    first, last = min(first, largest), min(last, largest)
-    def spans(n: int) -> bool:
-        return bool(_capped_sizes(n, first, last, growth, largest).sum() >= length)
-
-    if not spans(MAX_CELLS_PER_LINE):
+    start = first if isinstance(first, Spacing) else Spacing(first, growth)
+    end = last if isinstance(last, Spacing) else Spacing(last, growth)
+    if length <= 0 or start.size <= 0 or end.size <= 0 or largest <= 0 or min(start.growth, end.growth) < 1:
+        raise ValueError(f"graded_cells: bad sizes length={length} first={start} last={end} largest={largest}")
+    if min(start.size, end.size) * MAX_CELLS_PER_LINE < length:
         raise ValueError(f"graded_cells: more than {MAX_CELLS_PER_LINE} cells along a {length} m line")
-    lo_n, n = 0, MAX_CELLS_PER_LINE          # the span grows with n: bisect for the fewest cells
+    # the span with n cells: start[:n] against end[:n] reversed; it grows with n, so bisect for the fewest
+    n_max = MAX_CELLS_PER_LINE
+    a_full, b_full = start.sequence(n_max, largest), end.sequence(n_max, largest)
+
+    def span(n: int, cap: float) -> float:
+        return float(_capped_sizes(n, a_full, b_full, cap).sum())
+
+    if span(n_max, largest) < length:
+        raise ValueError(f"graded_cells: more than {MAX_CELLS_PER_LINE} cells along a {length} m line")
+    lo_n, n = 0, n_max
     while n - lo_n > 1:
         mid_n = (lo_n + n) // 2
-        lo_n, n = (lo_n, mid_n) if spans(mid_n) else (mid_n, n)
+        lo_n, n = (lo_n, mid_n) if span(mid_n, largest) >= length else (mid_n, n)
     lo, hi = 0.0, largest
     for _ in range(200):                          # bisection on the cap: the sum is continuous and monotone
         mid = 0.5 * (lo + hi)
-        if _capped_sizes(n, first, last, growth, mid).sum() < length:
+        if span(n, mid) < length:
             lo = mid
         else:
             hi = mid
-    sizes = _capped_sizes(n, first, last, growth, hi)
-    return sizes * (length / sizes.sum())
-
-
-def geometric_cells(length: float, last: float, growth: float) -> np.ndarray:
-    """Cell sizes in one geometric progression (the only grading a gmsh transfinite line of the O-grid's
-    inner blocks can take) ending with ``last`` and growing backwards by at most ``growth``: the fewest cells
-    that span ``length``; their common ratio is then solved so that the last cell is ``last`` exactly."""
-    if length <= last:
-        return np.array([length])
-
-    def span(q: float, n: int) -> float:
-        return last * n if q - 1 < 1e-12 else last * (q**n - 1) / (q - 1)
-
-    n = 1
-    while span(growth, n) < length:
-        n += 1
-        if n > MAX_CELLS_PER_LINE:
-            raise ValueError(f"geometric_cells: more than {MAX_CELLS_PER_LINE} cells along a {length} m line")
-    lo, hi = 1.0, growth
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if span(mid, n) < length:
-            lo = mid
-        else:
-            hi = mid
-    sizes = last * hi ** np.arange(n)[::-1]
+    sizes = _capped_sizes(n, a_full, b_full, hi)
     return sizes * (length / sizes.sum())
 
 
@@ -101,27 +106,36 @@ class MeshSizing:
     growth: float                # largest size ratio of neighbouring cells
     largest_cell: float          # largest axial cell (m)
     core_fraction: float         # half-side of the butterfly core square / (D2/2)
+    wall_layer: float = 0.0      # the near-wall layer at the step and the inner edge (m) ...
+    wall_growth: float | None = None   # ... in which the cells grow by this (default: growth)
+
+    def _step_wall(self, size: float) -> Spacing:
+        return Spacing(size, self.growth, self.wall_layer, self.wall_growth)
 
     def axial_upstream(self, L1: float) -> np.ndarray:
         """Upstream pipe, inlet -> step: large at the inlet, ``wall_cell`` at the reducing wall."""
-        return graded_cells(L1, self.largest_cell, self.wall_cell, self.growth, self.largest_cell)
+        return graded_cells(L1, self.largest_cell, self._step_wall(self.wall_cell), self.growth, self.largest_cell)
 
     def axial_downstream(self, L2: float) -> np.ndarray:
         """Downstream pipe, step -> outlet: ``wall_cell`` at the step."""
-        return graded_cells(L2, self.wall_cell, self.largest_cell, self.growth, self.largest_cell)
+        return graded_cells(L2, self._step_wall(self.wall_cell), self.largest_cell, self.growth, self.largest_cell)
 
     def radial_annulus(self, D1: float, D2: float) -> np.ndarray:
         """Annulus r = D2/2 -> D1/2 (the reducing wall's radial cells): ``edge_cell`` at its inner edge,
         ``pipe_wall_cell`` at the upstream wall, at most the azimuthal spacing at mid-radius in between."""
         r_mid = (D1 + D2) / 4
         cap = 2 * math.pi * r_mid / (4 * self.n_theta)
-        return graded_cells((D1 - D2) / 2, self.edge_cell, self.pipe_wall_cell, self.growth, cap)
+        return graded_cells((D1 - D2) / 2, self._step_wall(self.edge_cell), self.pipe_wall_cell, self.growth, cap)
 
     def radial_inner(self, D2: float) -> np.ndarray:
         """Inner blocks, core square -> r = D2/2, measured on a block's mid-line (its longest radial line):
-        one geometric progression ending with ``edge_cell`` at the downstream pipe wall."""
+        the core square's spacing at the core, ``edge_cell`` at the downstream pipe wall, at most the azimuthal
+        spacing at r = D2/2 in between."""
         R2 = D2 / 2
-        return geometric_cells(R2 - self.core_fraction * R2, self.edge_cell, self.growth)
+        s = self.core_fraction * R2
+        core = 2 * s / self.n_theta
+        cap = max(2 * math.pi * R2 / (4 * self.n_theta), core)
+        return graded_cells(R2 - s, core, self._step_wall(self.edge_cell), self.growth, cap)
 
     def counts(self, D1: float, D2: float, L1: float, L2: float) -> dict[str, int]:
         return {"n_z_up": len(self.axial_upstream(L1)), "n_z_down": len(self.axial_downstream(L2)),

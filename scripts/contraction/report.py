@@ -388,9 +388,9 @@ def metadata_section(study: Mapping[str, Any], infos: Sequence[MemberInfo], gene
 
 
 def _mesh_key(mesh: Mapping[str, Any]) -> tuple:
-    keys = ("preset", "n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction")
+    keys = ("preset", "n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction", "wall_layer")
     return tuple(mesh.get(k) for k in keys) + tuple(round(float(mesh.get(k, "nan")), 9)
-                                                      for k in ("wall_cell", "edge_cell"))
+                                                      for k in ("wall_cell", "edge_cell", "wall_growth"))
 
 
 def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[MemberInfo]) -> list[str]:

@@ -116,3 +116,15 @@ def test_gaussian_kernel_two_ranks_match_serial_and_conserve_volume(gaussian_run
                        ndmin=2)
         assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
         assert d[:, 4].min() < 1 - 1e-4          # the particle's volume is in the void fraction
+
+
+def test_diffused_deposit_runs_two_way_and_conserves_volume(tmp_path):
+    """Two-way, the diffused model spreads the volume and the volume flux (two solves of one step): the run
+    completes, the particle volume in the cells equals the particle's and the liquid volume source sums to 0."""
+    spec = dataclasses.replace(_spec(1), void_fraction="diffused", averaging_width=3.0, end_time=0.002)
+    r = run_settling(spec, tmp_path / "run")
+    d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
+    assert len(d) == 20
+    assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
+    scale = np.linalg.norm(d[:, 22:25], axis=1).max()
+    assert np.all(np.abs(d[:, 18]) <= 1e-9 * scale / 2.5e-3)

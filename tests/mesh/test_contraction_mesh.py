@@ -32,7 +32,7 @@ def coarse_case(tmp_path_factory, default_case):
 
 def test_cell_count_matches_preset(coarse_case):
     case, cfd, info = coarse_case
-    assert info["cells"] == case.mesh.cells <= 80_000
+    assert info["cells"] == case.mesh.cells <= 150_000
     log = (cfd / "log.checkMesh").read_text()
     assert int(re.search(r"^\s*cells:\s+(\d+)", log, re.M).group(1)) == info["cells"]
     assert re.search(r"hexahedra:\s+(\d+)", log).group(1) == str(info["cells"])
@@ -79,7 +79,8 @@ def test_wall_cells_are_the_physical_sizes(coarse_case):
     """The cells at the step are mesh.wall_cell particle diameters long on both faces, the annulus's cell at
     the inner edge and the D2 blocks' cell at r = D2/2 mesh.edge_cell diameters thick (the latter on the
     block's mid-line, thinner on its diagonal), the upstream wall's cell pipe_wall_cell x D1; no cell is more
-    than mesh.growth times its neighbour along a line."""
+    than mesh.growth times its neighbour along a line, nor more than mesh.wall_growth within the near-wall
+    layer."""
     import numpy as np
     from foamlib import FoamFile
     case, cfd, _ = coarse_case
@@ -93,12 +94,18 @@ def test_wall_cells_are_the_physical_sizes(coarse_case):
     tol = 1 + 1e-6
     for cells in (up, down):
         assert max(np.max(cells[1:] / cells[:-1]), np.max(cells[:-1] / cells[1:])) <= m.growth * tol
+    layer = m.wall_layer * d
+    near_up = up[::-1][np.cumsum(up[::-1]) < layer]
+    near_down = down[np.cumsum(down) < layer]
+    for cells in (near_up, near_down):
+        assert len(cells) > 5 and np.max(cells[1:] / cells[:-1]) <= m.wall_growth * tol
     R2 = g.D2 / 2
     ray = pts[(abs(pts[:, 2]) < 1e-12) & (abs(pts[:, 1]) < 1e-9) & (pts[:, 0] > 0)]   # theta = 0: a mid-line
     r = np.sort(ray[:, 0])
     inner = np.diff(r[(r >= m.core_fraction * R2 - 1e-9) & (r <= R2 + 1e-9)])
     outer = np.diff(r[r >= R2 - 1e-9])
     assert inner[-1] == pytest.approx(m.edge_cell * d, rel=1e-3)
+    assert inner[0] <= 2 * m.core_fraction * R2 / m.n_theta * tol     # no jump from the core square's cells
     assert outer[0] == pytest.approx(m.edge_cell * d, rel=1e-3)
     assert outer[-1] <= m.pipe_wall_cell * g.D1 * tol
     for cells in (inner, outer):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.mesh_sizing import geometric_cells, graded_cells
+from contraction.mesh_sizing import Spacing, graded_cells
 
 
 @pytest.mark.parametrize("length,first,last,growth,largest", [
@@ -24,11 +24,14 @@ def test_graded_cells(length, first, last, growth, largest):
     assert fewer.sum() < length
 
 
-def test_geometric_cells_end_at_the_wall_size():
-    s = geometric_cells(8.125e-3, 3.25e-4, 1.2)
-    assert s[-1] == pytest.approx(3.25e-4, rel=1e-6) and s.sum() == pytest.approx(8.125e-3, rel=1e-12)
-    q = s[:-1] / s[1:]
-    assert np.allclose(q, q[0]) and 1 < q[0] <= 1.2
+def test_near_wall_layer_grows_slowly_then_faster():
+    d = 0.65e-3
+    s = graded_cells(0.4, 0.02, Spacing(0.133 * d, 1.22, layer=5 * d, layer_growth=1.1), 1.22, 0.02)[::-1]
+    y = np.cumsum(s) - s                                  # distance of each cell's near face from the wall
+    q = s[1:] / s[:-1]
+    inside = y[:-1] + s[:-1] < 5 * d
+    assert s[0] == pytest.approx(0.133 * d, rel=1e-6)
+    assert np.all(q[inside] <= 1.1 * (1 + 1e-9)) and np.any(q[~inside] > 1.15)
 
 
 def test_runaway_line_is_refused():
