@@ -100,9 +100,12 @@ paper: setup
 CONV_LEVELS ?= 3
 CONV_SEEDS  ?= 3
 CONV_RATIO  ?= 1.5
+# level 0: the near-wall region 1.5 x coarser than the presets', so that they are level 1
+CONV_BASE   := mesh.wall_cell=0.2 mesh.edge_cell=0.35 mesh.wall_growth=1.15
 convergence: setup
 	$(CONTRACTION) convergence $(CASE) --name demo --runs-dir $(RUNS) --levels $(CONV_LEVELS) --ratio $(CONV_RATIO) \
-		--seeds $(CONV_SEEDS) --preset coarse --np $(NP) $(foreach s,$(DEMO_SET) $(SET),--set $(s)) -j $(DEMO_J)
+		--seeds $(CONV_SEEDS) --preset coarse --np $(NP) $(foreach s,$(DEMO_SET) $(CONV_BASE) $(SET),--set $(s)) \
+		-j $(DEMO_J)
 
 flow: setup
 	$(VENV)/bin/contraction flow $(CASE) --run-dir $(RUN) --np $(NP) $(foreach s,$(SET),--set $(s))

@@ -39,18 +39,20 @@ TURBULENCE_MODELS = ("laminar", "kOmegaSST", "kEpsilon")
 # Structured O-grid presets (scripts/contraction/mesh_sizing.py): the wall cells are physical sizes (in particle
 # diameters at the step, in D1 at the upstream wall), the presets differ in the azimuthal resolution, the growth
 # rate away from the walls and the largest axial cell. The wall sizes are the converged ones of the mesh study
-# (README.md, "Mesh convergence"): the axial cell at the step is 0.2 d (0.13 mm), the radial cell at the inner
-# edge 0.35 d; at 0.3 d / 0.5 d the first-contact tangential velocity is 7 % below the finest level's.
+# (README.md, "Mesh convergence"): the axial cell at the step is 0.133 d (0.087 mm), the radial cell at the inner
+# edge 0.233 d, growing by 1.1 within 5 d of the walls; with 0.2 d / 0.35 d and the growth 1.22 everywhere the
+# first-contact tangential velocity was 5 % below the finer levels'.
 MESH_PRESETS: dict[str, dict[str, float]] = {
-    "coarse": {"n_theta": 12, "growth": 1.22, "largest_cell": 0.8},
+    "coarse": {"n_theta": 10, "growth": 1.3, "largest_cell": 1.2},
     "medium": {"n_theta": 20, "growth": 1.15, "largest_cell": 0.4},
     "fine": {"n_theta": 32, "growth": 1.1, "largest_cell": 0.2},
 }
 MESH_DEFAULTS: dict[str, float] = {
-    "wall_cell": 0.2,        # axial cell on both faces of the step / particle diameter
-    "edge_cell": 0.35,       # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
+    # the mesh study's level 1 (make convergence: 0.2 d, 0.35 d, 1.15 refined by 1.5)
+    "wall_cell": 0.2 / 1.5,  # axial cell on both faces of the step / particle diameter (0.133)
+    "edge_cell": 0.35 / 1.5, # radial cell at r = D2/2 (inner edge, downstream pipe wall) / particle diameter
     "wall_layer": 5.0,       # near-wall layer at the step and the inner edge / particle diameter ...
-    "wall_growth": 1.15,     # ... in which the cells grow by at most this
+    "wall_growth": 1.1,      # ... in which the cells grow by at most this
     "pipe_wall_cell": 0.02,  # radial cell at the upstream pipe wall / D1
     "core_fraction": 0.35,   # half-side of the butterfly core square / (D2/2)
 }
@@ -98,7 +100,7 @@ class MeshSpec:
     core_fraction: float
     particle_d: float       # m
     wall_layer: float = 5.0     # in particle diameters
-    wall_growth: float = 1.15
+    wall_growth: float = 1.1
     geometry: Geometry = field(default_factory=Geometry, repr=False)
 
     @property

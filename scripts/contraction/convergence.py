@@ -67,17 +67,18 @@ class ConvergenceSpec:
             raise StudyError(f"--levels {self.levels}: allowed: 3 to 8 (three levels give the observed order)")
         if not (math.isfinite(self.ratio) and 1.5 <= self.ratio <= 4):
             raise StudyError(f"--ratio {self.ratio}: allowed: 1.5 to 4 (Celik et al. ask for > 1.3)")
-        for key in ("mesh.wall_cell", "mesh.edge_cell", "mesh.wall_growth"):
-            if any(o.split("=", 1)[0].strip() == key for o in self.overrides):
-                raise StudyError(f"--set {key}: the levels set it; give the base level's in the case file")
 
 
 def convergence_dir(runs_dir: Path, name: str) -> Path:
     return Path(runs_dir) / name / "convergence"
 
 
+LEVEL_KEYS = ("mesh.wall_cell", "mesh.edge_cell", "mesh.wall_growth")
+
+
 def level_sizes(spec: ConvergenceSpec) -> list[tuple[float, float, float]]:
-    """(wall_cell, edge_cell, wall_growth) of each level, level 0 = the case's own (coarsest): the wall cells
+    """(wall_cell, edge_cell, wall_growth) of each level, level 0 = the case's own with the --set overrides
+    (coarsest): the wall cells
     (in particle diameters) divided by ratio^k and the near-wall growth's excess over 1 too, so that the cell
     size at any distance y within the near-wall layer, ~ wall_cell + (wall_growth - 1) y, shrinks by the ratio;
     beyond the layer the cells grow as before (the far field)."""
@@ -210,7 +211,26 @@ def gci_table(rows: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-def acceptance(rows: Sequence[Mapping[str, Any]], profiles: Sequence[pd.DataFrame]) -> dict[str, Any]:
+def case_mesh_level(spec: ConvergenceSpec, rows: Sequence[Mapping[str, Any]]) -> int | None:
+    """The level whose mesh is the case file's own (its preset and default wall sizes, without the --set of
+    the three refined keys), or None."""
+    plain = ConvergenceSpec(**{**spec.__dict__, "overrides": tuple(
+        o for o in spec.overrides if o.split("=", 1)[0].strip() not in LEVEL_KEYS)})
+    try:
+        mesh = parse_case(common_raw(_level_sweep_spec(plain, 0, ())), str(spec.case)).mesh.summary()
+    except CaseError:
+        return None
+    keys = ("n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction", "wall_layer", "cells")
+    for r in rows:
+        m = r["mesh"]
+        if all(m.get(k) == mesh.get(k) for k in keys) and all(
+                math.isclose(m[k], mesh[k], rel_tol=1e-9) for k in ("wall_cell", "edge_cell", "wall_growth")):
+            return int(r["level"])
+    return None
+
+
+def acceptance(rows: Sequence[Mapping[str, Any]], profiles: Sequence[pd.DataFrame],
+               preset_level: int | None = None) -> dict[str, Any]:
     """The relative differences the mesh study is judged by, and whether each is within its tolerance."""
     order = sorted(range(len(rows)), key=lambda i: rows[i]["wall_cell_m"])
     f, s, base = order[0], order[1], max(range(len(rows)), key=lambda i: rows[i]["wall_cell_m"])
@@ -222,7 +242,11 @@ def acceptance(rows: Sequence[Mapping[str, Any]], profiles: Sequence[pd.DataFram
         "base_vn": relative(rows[base]["vn"], rows[f]["vn"]),
         "base_vt": relative(rows[base]["vt"], rows[f]["vt"]),
     }
-    tol = {"finest_two_vn": TOLERANCES["vn"], "finest_two_vt": TOLERANCES["vt"],
+    if preset_level is not None and preset_level != f:
+        checks["case_mesh_vn"] = relative(rows[preset_level]["vn"], rows[f]["vn"])
+        checks["case_mesh_vt"] = relative(rows[preset_level]["vt"], rows[f]["vt"])
+    tol = {"case_mesh_vn": TOLERANCES["vn"], "case_mesh_vt": TOLERANCES["vt"],
+           "finest_two_vn": TOLERANCES["vn"], "finest_two_vt": TOLERANCES["vt"],
            "finest_two_n_touching": TOLERANCES["n_touching"],
            "finest_two_crater_profile": TOLERANCES["crater_profile"], "base_vn": TOLERANCES["vn"],
            "base_vt": TOLERANCES["vt"]}
@@ -269,7 +293,9 @@ def markdown(result: Mapping[str, Any]) -> str:
              "diameters) and the excess over 1 of the growth within the near-wall layer (`mesh.wall_growth`, over "
              "`mesh.wall_layer` diameters), so that the cells at every distance within the layer shrink by the "
              "ratio; beyond it the cells grow as before (the far field). Level 0 is the case's own mesh; the GCI's "
-             "h is the axial wall cell.", "",
+             "h is the axial wall cell. The case file's own mesh (without the --set of the refined keys) is "
+             + (f"level L{result['case_mesh_level']}." if result.get("case_mesh_level") is not None
+                else "none of the levels."), "",
              "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     lines += ["| " + " | ".join(_fmt(r[c]) for c in cols) + " |" for r in rows]
     lines += ["", "Grid convergence index of the three finest levels (Celik et al. 2008; p: observed order, "
@@ -293,7 +319,8 @@ def write_outputs(spec: ConvergenceSpec, out: Path, rows: list[dict[str, Any]], 
     gci = gci_table(rows)
     result = {"name": spec.name, "case": str(spec.case), "preset": spec.preset or "case file",
               "seeds": spec.seeds, "seed0": spec.seed0, "ratio": spec.ratio, "overrides": list(spec.overrides),
-              "levels": rows, "gci": gci, "acceptance": acceptance(rows, profiles)}
+              "levels": rows, "gci": gci, "case_mesh_level": case_mesh_level(spec, rows)}
+    result["acceptance"] = acceptance(rows, profiles, result["case_mesh_level"])
     atomic_write_text(out / "levels.csv", pd.DataFrame([{k: v for k, v in r.items() if k != "mesh"} for r in rows])
                       .to_csv(index=False))
     atomic_write_text(out / "profiles.csv", pd.concat(profiles, ignore_index=True).to_csv(index=False))

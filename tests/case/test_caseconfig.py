@@ -67,9 +67,9 @@ def test_power_law_rejects_newtonian_viscosity() -> None:
 def test_preset_cell_counts() -> None:
     cells = {p: parse_case({"mesh": {"preset": p}, "flow": {"inlet_velocity": 1.0}}).mesh.cells
              for p in MESH_PRESETS}
-    assert cells["coarse"] <= 80_000
-    assert 150_000 <= cells["medium"] <= 250_000
-    assert 500_000 <= cells["fine"] <= 900_000
+    assert cells["coarse"] <= 110_000
+    assert 300_000 <= cells["medium"] <= 450_000
+    assert 900_000 <= cells["fine"] <= 1_300_000
 
 
 def test_runaway_mesh_is_refused() -> None:

@@ -43,7 +43,7 @@ def test_levels_refine_the_near_wall_cells_only(tiny_convergence):
     assert levels["wall_cell_d"].tolist() == pytest.approx([0.9, 0.6, 0.4])
     assert levels["edge_cell_d"].tolist() == pytest.approx([1.5, 1.0, 1.5 / 2.25])
     assert levels["wall_cell_m"].tolist() == pytest.approx([0.9 * 0.65e-3, 0.6 * 0.65e-3, 0.4 * 0.65e-3])
-    assert levels["wall_growth"].tolist() == pytest.approx([1.15, 1 + 0.15 / 1.5, 1 + 0.15 / 2.25])
+    assert levels["wall_growth"].tolist() == pytest.approx([1.1, 1 + 0.1 / 1.5, 1 + 0.1 / 2.25])
     assert levels["cells"].is_monotonic_increasing
     for col in ("wall_time_flow_s", "wall_time_members_s", *SCALARS):
         assert col in levels
@@ -81,8 +81,7 @@ def test_a_rerun_reuses_the_levels(tiny_convergence, tmp_path):
 @pytest.mark.parametrize("extra,words", [
     (["--ratio", "1.2"], ["--ratio", "allowed: 1.5 to 4"]),
     (["--levels", "2"], ["--levels", "allowed: 3 to 8"]),
-    (["--set", "mesh.wall_cell=0.5"], ["mesh.wall_cell", "the levels set it"]),
-    (["--set", "mesh.wall_growth=1.1"], ["mesh.wall_growth", "the levels set it"]),
+    (["--set", "mesh.wall_cell=-1"], ["mesh.wall_cell", "allowed"]),
 ])
 def test_bad_input_is_one_line(tmp_path, extra, words):
     r = contraction(*_args(tmp_path, *extra))
