@@ -37,7 +37,7 @@ PAPER_J    ?= 2
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
-	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, medium; its report"
+	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, coarse; its report"
 	@echo "make convergence           the demo's members on 3 near-wall mesh levels (ratio 1.5) x 3 seeds: runs/demo/convergence/"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
@@ -89,7 +89,7 @@ demo: setup
 
 paper: setup
 	@$(CONTRACTION) sweep $(CASE) --study paper --runs-dir $(RUNS) --velocities 1.5,2.5,3.5 \
-		--fluids crosslinked,base --repeats 10 --preset medium --np $(NP) $(foreach s,$(PAPER_SET) $(SET),--set $(s)) \
+		--fluids crosslinked,base --repeats 10 --preset coarse --np $(NP) $(foreach s,$(PAPER_SET) $(SET),--set $(s)) \
 		-j $(PAPER_J); \
 	rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc

@@ -2,15 +2,36 @@
 
 from __future__ import annotations
 
+import atexit
 import shutil
 import subprocess
 import sys
+import tempfile
+import tomllib
 from pathlib import Path
 
 import pytest
+import tomli_w
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_CASE = ROOT / "cases" / "contraction" / "case.toml"
+SHIPPED_CASE = ROOT / "cases" / "contraction" / "case.toml"
+#: the pipeline tests run the shipped case on a coarser near-wall mesh (40,900 cells instead of 100,900): they
+#: test the toolchain, not the converged wall statistics (make convergence does); the mesh tests and the demo
+#: run the shipped mesh
+TEST_MESH = {"wall_cell": 0.3, "edge_cell": 0.5, "wall_growth": 1.3}
+
+
+def _test_case() -> Path:
+    raw = tomllib.loads(SHIPPED_CASE.read_text())
+    raw.setdefault("mesh", {}).update(TEST_MESH)
+    folder = Path(tempfile.mkdtemp(prefix="contraction-tests-"))
+    atexit.register(shutil.rmtree, folder, True)
+    path = folder / "case.toml"
+    path.write_text(tomli_w.dumps(raw))
+    return path
+
+
+DEFAULT_CASE = _test_case()
 
 
 @pytest.fixture(scope="session")

@@ -14,15 +14,15 @@ from contraction.mesh import build_contraction
 from contraction.polymesh import patch_areas, read_boundary
 from contraction.render import FOAM_TEMPLATES, render_tree
 from contraction.flowcase import flow_template_values
-from tests.conftest import require
+from tests.conftest import SHIPPED_CASE, require
 
 pytestmark = pytest.mark.openfoam
 
 
 @pytest.fixture(scope="module")
-def coarse_case(tmp_path_factory, default_case):
+def coarse_case(tmp_path_factory):
     require("gmshToFoam", "checkMesh", "foamDictionary")
-    case = load_case(default_case)
+    case = load_case(SHIPPED_CASE)
     cfd = tmp_path_factory.mktemp("mesh") / "CFD"
     render_tree([FOAM_TEMPLATES / "steadyFlow"], cfd, flow_template_values(case), skip={"0.RAS"})
     info = build_contraction(case.geometry, case.mesh, cfd / "mesh" / "contraction.msh")
