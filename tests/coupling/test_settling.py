@@ -61,6 +61,10 @@ def test_every_drag_law_settles_at_its_own_terminal_velocity(tmp_path, law):
     spec = SettlingSpec(d=1e-3, rho_p=2500.0, rho_f=1000.0, mu=0.01, dem_dt=1e-5, dem_steps_per_cfd=10,
                         end_time=0.08, drag=law)
     r = run_settling(spec, tmp_path / "run")
-    assert 0.9 < r["alpha"] < 1.0
+    # the void fraction is computed only for a law with a voidage factor (frozen flow): alpha = 1 otherwise
+    if law == "SchillerNaumann":
+        assert r["alpha"] == 1.0
+    else:
+        assert 0.9 < r["alpha"] < 1.0
     assert r["v"][-1] == pytest.approx(r["v_terminal"], rel=1e-2)
     assert np.max(np.abs(r["v"] - approach_curve(spec, r["t"], r["alpha"]))) / r["v_terminal"] < 2e-2

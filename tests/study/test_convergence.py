@@ -16,7 +16,7 @@ from .conftest import contraction
 
 pytestmark = [pytest.mark.openfoam]
 
-TINY = ("geometry.L1=0.06", "geometry.L2=0.03", "release.distance=0.03", "dem.end_time=0.02",
+TINY = ("geometry.L1=0.06", "geometry.L2=0.03", "release.distance=0.03", "dem.end_time=0.035",
         "mesh.wall_cell=0.9", "mesh.edge_cell=1.5", "flow.max_iterations=400")
 
 
@@ -43,7 +43,7 @@ def test_levels_refine_the_near_wall_cells_only(tiny_convergence):
     assert levels["wall_cell_d"].tolist() == pytest.approx([0.9, 0.6, 0.4])
     assert levels["edge_cell_d"].tolist() == pytest.approx([1.5, 1.0, 1.5 / 2.25])
     assert levels["wall_cell_m"].tolist() == pytest.approx([0.9 * 0.65e-3, 0.6 * 0.65e-3, 0.4 * 0.65e-3])
-    assert levels["wall_growth"].tolist() == pytest.approx([1.1, 1 + 0.1 / 1.5, 1 + 0.1 / 2.25])
+    assert levels["wall_growth"].tolist() == pytest.approx([1.3, 1 + 0.3 / 1.5, 1 + 0.3 / 2.25])  # the test case's
     assert levels["cells"].is_monotonic_increasing
     for col in ("wall_time_flow_s", "wall_time_members_s", *SCALARS):
         assert col in levels
