@@ -415,7 +415,8 @@ def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[M
               "The levels (first-contact means over the seeds, at the reducing wall):", ""]
     cols = ["level", "wall_cell_d", "cells", "n_touching", "speed", "vn", "vt", "angle_deg", "crater_max_um",
             "depth_peak_um"]
-    lines += md_table(cols, [[fmt(lv.get(c)) for c in cols] for lv in levels]) + [""]
+    lines += md_table(cols, [[f"{int(lv['cells']):,}" if c == "cells" and lv.get(c) is not None else fmt(lv.get(c))
+                              for c in cols] for lv in levels]) + [""]
     acc = convergence.get("acceptance", {})
     lines += md_table(["check", "relative difference", "tolerance", "within"],
                       [[k, fmt(v.get("difference")), fmt(v.get("tolerance")), "yes" if v.get("within") else "no"]
