@@ -38,7 +38,7 @@ help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
 	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, coarse; its report"
-	@echo "make convergence           the demo's members on 3 near-wall mesh levels (ratio 1.5) x 3 seeds: runs/demo/convergence/"
+	@echo "make convergence           the demo's members on 3 near-wall mesh levels (ratio 1.5) x 5 seeds: runs/demo/convergence/"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
 	@echo "make report STUDY=..       aggregate the finished members into $(RUNS)/STUDY/report/"
@@ -95,10 +95,11 @@ paper: setup
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
 
 # make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on three mesh levels,
-# the near-wall region 1.5 x finer from level to level starting at the preset's, 3 seeds each; runs/demo/convergence/
+# the near-wall region 1.5 x finer from level to level, 5 seeds each (3 leave the normal velocity's order to
+# noise); runs/demo/convergence/
 # (the demo's report shows it)
 CONV_LEVELS ?= 3
-CONV_SEEDS  ?= 3
+CONV_SEEDS  ?= 5
 CONV_RATIO  ?= 1.5
 # level 0: the near-wall region 1.5 x coarser than the presets', so that they are level 1
 CONV_BASE   := mesh.wall_cell=0.2 mesh.edge_cell=0.35 mesh.wall_growth=1.15
