@@ -409,6 +409,18 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
                 dem_np=dem_np, flow_cache=flow_cache, coupling=coupling, dem=dem, raw=dict(raw))
 
 
+def same_mesh(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
+    """Whether two run.json mesh records (:meth:`MeshSpec.summary`) describe the same mesh."""
+    exact = ("preset", "n_theta", "cells", "n_z_up", "n_z_down", "n_r_outer", "n_r_inner")
+    close = ("wall_cell", "edge_cell", "wall_growth", "wall_layer", "growth", "largest_cell", "pipe_wall_cell",
+             "core_fraction", "particle_d")
+    try:
+        return all(a.get(k) == b.get(k) for k in exact) and all(
+            math.isclose(float(a[k]), float(b[k]), rel_tol=1e-9) for k in close)
+    except (KeyError, TypeError, ValueError):
+        return False
+
+
 def _parse_mesh(raw: Mapping[str, Any], source: str, geometry: Geometry, particle_d: float) -> MeshSpec:
     m = _Section(source, "mesh", _table(raw, "mesh", source), {"preset", *MESH_PRESETS["coarse"], *MESH_DEFAULTS})
     preset = m.choice("preset", "coarse", list(MESH_PRESETS))

@@ -29,7 +29,7 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .caseconfig import CaseError, parse_case
+from .caseconfig import CaseError, parse_case, same_mesh
 from .gci import grid_convergence
 from .study import StudyError, atomic_write_text, common_raw, members_of, sweep, sweep_spec
 
@@ -96,9 +96,9 @@ def _level_sweep_spec(spec: ConvergenceSpec, k: int, extra: Sequence[str]):
                       preset=spec.preset, overrides=[*spec.overrides, *extra], np=spec.np)
 
 
-def level_specs(spec: ConvergenceSpec):
+def level_specs(spec: ConvergenceSpec, sizes: Sequence[tuple[float, float, float]]):
     out = []
-    for k, (wall, edge, growth) in enumerate(level_sizes(spec)):
+    for k, (wall, edge, growth) in enumerate(sizes):
         out.append(_level_sweep_spec(spec, k, (f"mesh.wall_cell={wall!r}", f"mesh.edge_cell={edge!r}",
                                                f"mesh.wall_growth={growth!r}")))
     return out
@@ -176,13 +176,13 @@ def relative(a: float, b: float) -> float:
 
 
 # ------------------------------------------------------------------------------------------- the study
-def level_rows(spec: ConvergenceSpec, study_dirs: Sequence[Path], sizes: Sequence[tuple[float, float, float]]
+def level_rows(levels: Sequence[Any], study_dirs: Sequence[Path], sizes: Sequence[tuple[float, float, float]]
                ) -> tuple[list[dict[str, Any]], list[pd.DataFrame]]:
     from .report import step_wall_times
     rows, profiles = [], []
-    for k, (study_dir, (wall, edge, growth)) in enumerate(zip(study_dirs, sizes)):
+    for k, (lvl, study_dir, (wall, edge, growth)) in enumerate(zip(levels, study_dirs, sizes)):
         # the members this run asked for (a level folder may hold others from an earlier run)
-        member_dirs = [study_dir / m.name for m in members_of(level_specs(spec)[k])]
+        member_dirs = [study_dir / m.name for m in members_of(lvl)]
         members = [member_metrics(d) for d in member_dirs]
         run = json.loads((member_dirs[0] / "run.json").read_text())
         mesh = run["mesh"]
@@ -220,13 +220,7 @@ def case_mesh_level(spec: ConvergenceSpec, rows: Sequence[Mapping[str, Any]]) ->
         mesh = parse_case(common_raw(_level_sweep_spec(plain, 0, ())), str(spec.case)).mesh.summary()
     except CaseError:
         return None
-    keys = ("n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction", "wall_layer", "cells")
-    for r in rows:
-        m = r["mesh"]
-        if all(m.get(k) == mesh.get(k) for k in keys) and all(
-                math.isclose(m[k], mesh[k], rel_tol=1e-9) for k in ("wall_cell", "edge_cell", "wall_growth")):
-            return int(r["level"])
-    return None
+    return next((int(r["level"]) for r in rows if same_mesh(r["mesh"], mesh)), None)
 
 
 def acceptance(rows: Sequence[Mapping[str, Any]], profiles: Sequence[pd.DataFrame],
@@ -335,8 +329,8 @@ def run_convergence(spec: ConvergenceSpec, runs_dir: Path, *, jobs: int = 1, for
                     progress: bool = True, echo: Callable[[str], None] = print) -> int:
     """Run every level (a sweep each, resuming) and write the convergence outputs. Exit code as sweep's."""
     out = convergence_dir(runs_dir, spec.name)
-    levels = level_specs(spec)
     sizes = level_sizes(spec)
+    levels = level_specs(spec, sizes)
     for k, (lvl, (wall, edge, growth)) in enumerate(zip(levels, sizes)):
         echo(f"convergence {spec.name}: level L{k}, wall cell {wall:.4g} d, edge cell {edge:.4g} d, "
              f"near-wall growth {growth:.4g}")
@@ -344,7 +338,7 @@ def run_convergence(spec: ConvergenceSpec, runs_dir: Path, *, jobs: int = 1, for
         if rc != 0:
             echo(f"convergence {spec.name}: level L{k} did not finish (exit {rc}); rerun to resume")
             return rc
-    rows, profiles = level_rows(spec, [out / "levels" / f"L{k}" for k in range(len(levels))], sizes)
+    rows, profiles = level_rows(levels, [out / "levels" / f"L{k}" for k in range(len(levels))], sizes)
     result = write_outputs(spec, out, rows, profiles)
     for k, v in result["acceptance"].items():
         echo(f"  {k}: {_fmt(v['difference'])} (tolerance {v['tolerance']}): {'within' if v['within'] else 'NOT within'}")

@@ -22,14 +22,6 @@ from .coupled_box import prepare_box_case
 from .foamrun import run_foam
 from .settling import SettlingSpec, template_values
 
-#: couplingDiagnostics.dat columns (cfdemCloud::writeDiagnostics), in file order
-DIAGNOSTICS_COLUMNS = (
-    "time nTotal nLocated nOutside alphaMin dragX dragY dragZ sourceX sourceY sourceZ balanceRelErr "
-    "intervalDriftRel particleVolumeInCells particleVolume tCFD_s tDEM_s tExchange_s liquidVolumeSource "
-    "ddtAlphaMomentX ddtAlphaMomentY ddtAlphaMomentZ particleVolumeFluxX particleVolumeFluxY particleVolumeFluxZ "
-    "alphaAtParticles").split()
-
-
 def read_diagnostics(path: str | Path) -> pd.DataFrame:
     """couplingDiagnostics.dat by column name (its header line names the columns)."""
     path = Path(path)

@@ -31,6 +31,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
+from .caseconfig import same_mesh
 from .study import (SWEEP_LOG, Member, StudyError, failure_reason, is_finished, read_status,
                     read_study, require_study, study_members)
 
@@ -387,12 +388,6 @@ def metadata_section(study: Mapping[str, Any], infos: Sequence[MemberInfo], gene
     return ["## Study parameters", ""] + md_table(["", ""], rows) + [""]
 
 
-def _mesh_key(mesh: Mapping[str, Any]) -> tuple:
-    keys = ("preset", "n_theta", "growth", "largest_cell", "pipe_wall_cell", "core_fraction", "wall_layer")
-    return tuple(mesh.get(k) for k in keys) + tuple(round(float(mesh.get(k, "nan")), 9)
-                                                      for k in ("wall_cell", "edge_cell", "wall_growth"))
-
-
 def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[MemberInfo]) -> list[str]:
     """The mesh-convergence result (``contraction convergence``, written to <study>/convergence/) for the
     study's mesh: which level the study's mesh is, the level table and the acceptance checks."""
@@ -407,7 +402,7 @@ def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[M
         return lines + ["No mesh-convergence study for this study (`contraction convergence CASE --name STUDY` "
                         "writes one to `<study>/convergence/`; `make convergence` does it for the demo).", ""]
     levels = convergence.get("levels", [])
-    same = [lv["level"] for lv in levels if mesh and lv.get("mesh") and _mesh_key(lv["mesh"]) == _mesh_key(mesh)]
+    same = [lv["level"] for lv in levels if mesh and lv.get("mesh") and same_mesh(lv["mesh"], mesh)]
     where = (f"level L{same[0]} of the convergence study" if same else
              "none of the convergence study's levels (judge the study's mesh by the nearest level)")
     lines += [f"Convergence study `{convergence.get('name', '')}` ({convergence.get('seeds', '')} seed(s), "

@@ -5,12 +5,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from contraction.caseconfig import parse_case
 from contraction.report import MemberInfo, convergence_section
 from contraction.study import Member
 
-MESH = {"preset": "coarse", "n_theta": 10, "growth": 1.3, "largest_cell": 1.2, "pipe_wall_cell": 0.02,
-        "core_fraction": 0.35, "wall_layer": 5.0, "wall_cell": 0.2 / 1.5, "edge_cell": 0.35 / 1.5,
-        "wall_growth": 1.1, "wall_cell_m": 8.667e-5, "cells": 100900}
+
+def _summary(**mesh: object) -> dict:
+    return parse_case({"mesh": {"preset": "coarse", **mesh}, "flow": {"inlet_velocity": 2.5}}).mesh.summary()
+
+
+MESH = _summary()
 
 
 def _info(mesh: dict) -> MemberInfo:
@@ -24,14 +28,14 @@ def _level(k: int, mesh: dict) -> dict:
 
 
 def test_the_study_mesh_is_located_among_the_levels():
-    coarser = {**MESH, "wall_cell": 0.2, "edge_cell": 0.35, "wall_growth": 1.15, "cells": 66600}
+    coarser = _summary(wall_cell=0.2, edge_cell=0.35, wall_growth=1.15)
     conv = {"name": "demo", "seeds": 3, "ratio": 1.5, "levels": [_level(0, coarser), _level(1, MESH)],
             "acceptance": {"case_mesh_vt": {"difference": 0.018, "tolerance": 0.05, "within": True}},
             "gci": [{"quantity": "vt", "order": 1.28, "phi_ext": 5.37, "gci_fine21": 0.033}]}
     text = "\n".join(convergence_section(conv, [_info(MESH)]))
     assert "this study's mesh is level L1 of the convergence study" in text
     assert "| 1 | 0.1333 | 100,900 |" in text and "| case_mesh_vt | 0.018 | 0.05 | yes |" in text
-    other = "\n".join(convergence_section(conv, [_info({**MESH, "n_theta": 12})]))
+    other = "\n".join(convergence_section(conv, [_info(_summary(n_theta=12))]))
     assert "none of the convergence study's levels" in other
 
 

@@ -39,7 +39,7 @@ void Foam::voidFractionModels::centre::particleVolume
     {
         if (owned[i] && cells[i] >= 0)
         {
-            const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
+            const scalar Vp = sphereVolume(r[i]);
             Vcell[cells[i]] += Vp;
             if (flux)
             {

@@ -76,7 +76,6 @@ void Foam::voidFractionModels::divided::particleVolume
     Vcell = 0;
     volumeFlux = Zero;
     const bool flux = volumeFlux.size() > 0;
-    const boundBox& bb = mesh_.bounds();
     const scalar share = 1.0/offsets_.size();
 
     scalarField Vp(x.size(), Zero);
@@ -88,10 +87,8 @@ void Foam::voidFractionModels::divided::particleVolume
         {
             continue;
         }
-        Vp[i] = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
-
-        const boundBox sphereBox(x[i] - vector::one*r[i], x[i] + vector::one*r[i]);
-        if (!bb.overlaps(sphereBox))
+        Vp[i] = sphereVolume(r[i]);
+        if (!reachesMesh(x[i], r[i]))
         {
             continue;
         }

@@ -75,7 +75,6 @@ void Foam::voidFractionModels::gaussian::particleVolume
     const bool flux = volumeFlux.size() > 0;
     const scalarField& V = mesh_.V();
     const pointField& C = centres_;
-    const boundBox& bb = mesh_.bounds();
     const scalar reach = cutoff_*bandwidth_;
     const scalar b2 = sqr(bandwidth_);
 
@@ -96,8 +95,7 @@ void Foam::voidFractionModels::gaussian::particleVolume
         {
             kernelState[i] = 1;
         }
-        const boundBox sphereBox(x[i] - vector::one*reach, x[i] + vector::one*reach);
-        if (!bb.overlaps(sphereBox))
+        if (!reachesMesh(x[i], reach))
         {
             continue;
         }
@@ -127,7 +125,7 @@ void Foam::voidFractionModels::gaussian::particleVolume
         {
             continue;
         }
-        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
+        const scalar Vp = sphereVolume(r[i]);
         if (kernelState[i] > 1.5 && weightSum[i] > 0)
         {
             const scalar s = Vp/weightSum[i];

@@ -51,6 +51,23 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     return autoPtr<voidFractionModel>(cstrIter()(dict, mesh));
 }
 
+Foam::scalar Foam::voidFractionModel::sphereVolume(const scalar r)
+{
+    return 4.0/3.0*constant::mathematical::pi*pow3(r);
+}
+
+bool Foam::voidFractionModel::reachesMesh
+(
+    const point& x,
+    const scalar reach
+) const
+{
+    return mesh_.bounds().overlaps
+    (
+        boundBox(x - vector::one*reach, x + vector::one*reach)
+    );
+}
+
 void Foam::voidFractionModel::depositRemainder
 (
     const scalarField& Vp,

@@ -93,6 +93,13 @@ public:
             return alphaMin_;
         }
 
+        //- Volume of a particle of radius r
+        static scalar sphereVolume(const scalar r);
+
+        //- Whether the cube of half-width reach around x meets this rank's
+        //  mesh (the particles a rank has to deposit for)
+        bool reachesMesh(const point& x, const scalar reach) const;
+
         //- Particle volume [m3] and volume flux [m4/s] per cell from all
         //  particles: Vcell = sum_p V_p,c, volumeFlux = sum_p V_p,c v_p
         //  (an empty volumeFlux: the flux is not wanted)
