@@ -32,13 +32,33 @@ DEMO_J     ?= 2
 PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000
 PAPER_J    ?= 2
 
+# Every variable that reaches a shell is checked before any command runs: letters, digits and . , _ - + = / : @ %
+# only, one word each, except the lists SET, PYTEST_ARGS, BENCH_ARGS (words separated by spaces) and K (a pytest
+# -k expression: also spaces and parentheses, passed in single quotes). A ';', '$', quote or the like stops make
+# with one line, so that e.g. VELOCITIES="1.5;2.5" can never run a command.
+_SAFE := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z \
+         0 1 2 3 4 5 6 7 8 9 . , _ - + = / : @ %
+_drop = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
+_left = $(strip $(call _drop,$(1),$(_SAFE)))
+WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER \
+             DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO
+LIST_VARS := SET PYTEST_ARGS BENCH_ARGS
+$(foreach v,$(WORD_VARS),$(if $(or $(call _left,$($(v))),$(word 2,$($(v)))),$(error make: $(v)='$($(v))': \
+  allowed: one word of letters, digits and . , _ - + = / : @ %)))
+$(foreach v,$(LIST_VARS),$(if $(call _left,$($(v))),$(error make: $(v)='$($(v))': \
+  allowed: words of letters, digits and . , _ - + = / : @ % separated by spaces)))
+_lp := (
+_rp := )
+$(if $(call _left,$(subst $(_lp),,$(subst $(_rp),,$(K)))),$(error make: K='$(K)': allowed: a pytest -k \
+  expression of letters, digits, . , _ - + = / : @ %, spaces and parentheses))
+
 .PHONY: help setup test validate bench demo paper convergence sweep report slurm need-study flow mesh clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
 	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, coarse; its report"
-	@echo "make convergence           the demo's members on 3 near-wall mesh levels (ratio 1.5) x 5 seeds: runs/demo/convergence/"
+	@echo "make convergence           the demo's members on 4 near-wall mesh levels (ratio 1.5) x 5 seeds: runs/demo/convergence/ (~55 min)"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
 	@echo "make report STUDY=..       aggregate the finished members into $(RUNS)/STUDY/report/"
@@ -54,10 +74,10 @@ setup:
 	@bash scripts/setup.sh
 
 test: setup
-	$(PY) -m pytest -m "not slow" $(if $(K),-k "$(K)") $(PYTEST_ARGS)
+	$(PY) -m pytest -m "not slow" $(if $(K),-k '$(K)') $(PYTEST_ARGS)
 
 validate: setup
-	$(PY) -m pytest -m slow $(if $(K),-k "$(K)") $(PYTEST_ARGS)
+	$(PY) -m pytest -m slow $(if $(K),-k '$(K)') $(PYTEST_ARGS)
 
 bench: setup
 	$(PY) bench/bench_coupling.py $(BENCH_ARGS)
@@ -94,11 +114,11 @@ paper: setup
 	rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
 
-# make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on three mesh levels,
+# make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on four mesh levels,
 # the near-wall region 1.5 x finer from level to level, 5 seeds each (3 leave the normal velocity's order to
 # noise); runs/demo/convergence/
 # (the demo's report shows it)
-CONV_LEVELS ?= 3
+CONV_LEVELS ?= 4
 CONV_SEEDS  ?= 5
 CONV_RATIO  ?= 1.5
 # level 0: the near-wall region 1.5 x coarser than the presets', so that they are level 1

@@ -56,3 +56,7 @@ def require(*executables: str) -> None:
     if missing:
         pytest.fail(f"missing executables {missing}: run `make setup`")
 
+
+
+# the tiny study (2 real members), run once per session for the study and the reliability tests
+from .tiny_study import tiny_study  # noqa: E402,F401

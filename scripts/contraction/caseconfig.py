@@ -56,6 +56,12 @@ MESH_DEFAULTS: dict[str, float] = {
     "pipe_wall_cell": 0.02,  # radial cell at the upstream pipe wall / D1
     "core_fraction": 0.35,   # half-side of the butterfly core square / (D2/2)
 }
+#: bulk inlet velocities a case may have (m/s): below 1 cm/s the liquid no longer carries the particles to the
+#: reducing wall (the 0.65 mm ceramsite settles at ~0.01 m/s in the base fluid), above 100 m/s no pipe flow of
+#: fracturing fluid runs
+INLET_VELOCITY_RANGE = (0.01, 100.0)
+#: the downstream pipe and the reducing wall are at least this many particle diameters wide
+MIN_PIPE_DIAMETERS = 5
 #: the largest mesh a case may ask for (cells): beyond it `check` stops before any work
 MAX_MESH_CELLS = 20_000_000
 STL_DEFAULTS: dict[str, float] = {
@@ -283,6 +289,9 @@ class _Section:
         value = self.table.get(key, default)
         if value is None:
             raise CaseError(f"{self._where(key)} is missing")
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 1e300:
+            raise CaseError(f"{self._where(key)} = {str(value)[:12]}... ({len(str(value))} digits) is not a finite "
+                            "number")
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             raise CaseError(f"{self._where(key)} = {value!r} is not a finite number")
         bad_lo = lo is not None and (value <= lo if lo_open else value < lo)
@@ -299,7 +308,8 @@ class _Section:
         if isinstance(value, bool) or not isinstance(value, int):
             raise CaseError(f"{self._where(key)} = {value!r} is not an integer; allowed: {lo} to {hi}")
         if not lo <= value <= hi:
-            raise CaseError(f"{self._where(key)} = {value} is out of range; allowed: {lo} to {hi}")
+            shown = value if len(str(value)) <= 20 else f"{str(value)[:12]}... ({len(str(value))} digits)"
+            raise CaseError(f"{self._where(key)} = {shown} is out of range; allowed: {lo} to {hi}")
         return value
 
     def choice(self, key: str, default: str | None, allowed: tuple[str, ...] | list[str]) -> str:
@@ -370,7 +380,8 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
                   {"inlet_velocity", "max_iterations", "residual", "turbulence_intensity", "stall_after",
                    "stall_window", "stall_tolerance"})
     flow = Flow(
-        inlet_velocity=fl.number("inlet_velocity", None, lo=0.0, hi=100.0),
+        inlet_velocity=fl.number("inlet_velocity", None, lo=INLET_VELOCITY_RANGE[0], hi=INLET_VELOCITY_RANGE[1],
+                                 lo_open=False),
         max_iterations=fl.integer("max_iterations", Flow.max_iterations, lo=1, hi=1_000_000),
         residual=fl.number("residual", Flow.residual, lo=0.0, hi=1.0),
         turbulence_intensity=fl.number("turbulence_intensity", Flow.turbulence_intensity, lo=0.0, hi=1.0),
@@ -404,7 +415,12 @@ def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:
         raise CaseError(f"{source}: name = {name!r} must be a non-empty word without '/' or spaces")
     from .demconfig import parse_dem
     dem = parse_dem(raw, source, geometry)
-    mesh = _parse_mesh(raw, source, geometry, dem.particles.d)
+    d = dem.particles.d
+    if geometry.D2 < MIN_PIPE_DIAMETERS * d or (geometry.D1 - geometry.D2) / 2 < MIN_PIPE_DIAMETERS * d:
+        raise CaseError(f"{source}: geometry.D2 = {geometry.D2:g} m and the reducing wall's width "
+                        f"{(geometry.D1 - geometry.D2) / 2:g} m must each be at least {MIN_PIPE_DIAMETERS} particle "
+                        f"diameters ({MIN_PIPE_DIAMETERS * d:g} m) for the particles to pass and meet the wall")
+    mesh = _parse_mesh(raw, source, geometry, d)
     return Case(name=name, source=source, geometry=geometry, mesh=mesh, stl=stl, fluid=fluid, flow=flow, np=nprocs,
                 dem_np=dem_np, flow_cache=flow_cache, coupling=coupling, dem=dem, raw=dict(raw))
 
@@ -448,13 +464,24 @@ def _parse_mesh(raw: Mapping[str, Any], source: str, geometry: Geometry, particl
     return mesh
 
 
-def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:
-    """Read a case TOML file, apply ``section.key=value`` overrides and validate."""
+def read_case_file(path: str | Path) -> dict[str, Any]:
+    """The raw tables of a case TOML file; one CaseError line for a missing, unreadable or malformed one."""
     path = Path(path)
+    if path.is_dir():
+        raise CaseError(f"case file {path} is a directory; give the .toml file")
     if not path.is_file():
         raise CaseError(f"case file {path} not found")
     try:
-        raw = tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise CaseError(f"{path}: not a text file (a case file is UTF-8 TOML)") from None
+    except OSError as exc:
+        raise CaseError(f"{path}: cannot read ({exc.strerror})") from None
     except tomllib.TOMLDecodeError as exc:
         raise CaseError(f"{path}: not valid TOML: {exc}") from None
+
+
+def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:
+    """Read a case TOML file, apply ``section.key=value`` overrides and validate."""
+    raw = read_case_file(path)
     return parse_case(apply_overrides(raw, overrides or []), source=str(path))

@@ -4,6 +4,8 @@
     contraction flow CASE.toml --run-dir DIR    mesh + steady liquid flow (serial, or MPI with --np)
     contraction check CASE.toml                 validate a case file and print the resolved parameters
     contraction dem CASE.toml --run-dir DIR     DEM-only run (no liquid): release, impacts, collisions
+    contraction member --run-dir DIR            one member end to end (mesh .. analyze), resuming
+    contraction clean DIR                       remove what the toolkit wrote into a member directory
     contraction sweep CASE.toml --study NAME    render and run a study (velocities x fluids x seeds), -j parallel
     contraction report --study NAME             aggregate a study's finished members into runs/NAME/report/
     contraction slurm --study NAME              SLURM job array over a study's members + dependent report job
@@ -59,6 +61,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--run-dir", type=Path, required=True, help="member directory holding member.toml")
     p.add_argument("--np", type=int, default=None, help="MPI ranks (overrides run.np of member.toml)")
     p.add_argument("--until", default=None, help="stop after this step (mesh, flow, dem, coupled, analyze)")
+    p = sub.add_parser("clean", help="remove what the toolkit wrote into a member directory (Allclean)",
+                       description="Removes the member's outputs (flow/, DEM/, CFD/, analysis/, logs, markers, "
+                                   "run.json, member.toml) and nothing else: a directory without a member case "
+                                   "file, or a symbolic link, is refused; other files are kept and named.")
+    p.add_argument("run_dir", type=Path, help="member directory holding member.toml")
     add_study_commands(sub)
     return parser
 
@@ -67,6 +74,16 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command in STUDY_COMMANDS:
         return run_study_command(args)
+    if args.command == "clean":
+        from .member import CleanError, clean_member
+        try:
+            removed, kept = clean_member(args.run_dir)
+        except (CleanError, OSError) as exc:
+            print(f"contraction: error: {exc}", file=sys.stderr)
+            return 1
+        print(f"clean: removed {len(removed)} entr{'y' if len(removed) == 1 else 'ies'} of {args.run_dir}"
+              + (f"; kept {len(kept)} the toolkit did not write: {', '.join(kept)}" if kept else ""))
+        return 0
     if args.command == "member":
         from .member import StepError, run_member
         try:
@@ -80,6 +97,11 @@ def main(argv: list[str] | None = None) -> int:
         if getattr(args, "np", None) is not None:
             overrides.append(f"run.np={args.np}")
         case = load_case(args.case, overrides)
+        target = getattr(args, "run_dir", None) or getattr(args, "out", None)
+        if target is not None and args.command in ("flow", "dem"):
+            from .foamrun import foam_path_problem
+            if foam_path_problem(target):
+                raise CaseError(f"--run-dir: {foam_path_problem(target)}")
         if args.command == "check":
             print(json.dumps(case.to_dict(), indent=2))
         elif args.command == "mesh":

@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Mapping
 
 from .caseconfig import CaseError, Geometry, _Section, _table
 
 RELEASE_MODES = ("layers", "feed")
-#: largest DEM step as a fraction of the Rayleigh time (issue 4: above 30 % -> error)
+#: largest DEM step as a fraction of the Rayleigh time (above 30 % a case is refused)
 MAX_RAYLEIGH_FRACTION = 0.3
 
 
@@ -145,6 +146,23 @@ def _boolean(section: _Section, key: str, default: bool) -> bool:
     return value
 
 
+def _velocity_file(s: _Section, source: str) -> str:
+    """release.velocity_file: a file name (relative ones from the case file's folder) that exists, or ''."""
+    value = s.table.get("velocity_file", Release.velocity_file)
+    if not isinstance(value, str):
+        raise CaseError(f"{source}: release.velocity_file = {value!r} is not a file name; allowed: a string, "
+                        "e.g. \"velocities.txt\"")
+    if not value:
+        return ""
+    path = Path(value)
+    if not path.is_absolute():
+        path = Path(source).parent / path
+    if not path.is_file():
+        raise CaseError(f"{source}: release.velocity_file = {value!r}: {path} not found (a relative name is taken "
+                        "from the case file's folder)")
+    return str(path.resolve())
+
+
 def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry | None = None) -> DemSpec:
     """Validate the DEM sections of a raw case mapping."""
     P, M, N, R, C = Particles(), Materials(), DemNumerics(), Release(), Recorders()
@@ -188,7 +206,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         plane_height=s.number("plane_height", R.plane_height, lo=0.0, hi=10.0),
         wall_gap=s.number("wall_gap", R.wall_gap, lo=0.0, hi=1.0, lo_open=False),
         speed=s.number("speed", R.speed, lo=None, hi=1000.0),
-        velocity_file=str(s.table.get("velocity_file", R.velocity_file)),
+        velocity_file=_velocity_file(s, source),
         concentration=s.number("concentration", R.concentration, lo=0.0, hi=5000.0),
         feed_length=s.number("feed_length", R.feed_length, lo=0.0, hi=10.0),
         arrival_factor=s.number("arrival_factor", R.arrival_factor, lo=0.0, hi=100.0, lo_open=False),

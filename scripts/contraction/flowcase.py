@@ -18,7 +18,10 @@ import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 from .caseconfig import Case
 from .flow_analysis import flow_summary
@@ -119,20 +122,44 @@ def prepare_flow(case: Case, run_dir: str | Path) -> dict:
     t0 = time.perf_counter()
     run_dir.mkdir(parents=True, exist_ok=True)
     meta = {"case": case.name, "source": case.source, **case.to_dict(), "versions": software_versions(),
-            "status": "running"}
+            "status": "meshing"}
     atomic_write_json(run_dir / "run.json", meta)
 
-    laminar = case.fluid.turbulence == "laminar"
-    render_tree([FOAM_TEMPLATES / "steadyFlow"], cfd, flow_template_values(case), rename={"0.RAS": "0"},
-                skip={"0.RAS"} if laminar else set())
-    msh = cfd / "mesh" / "contraction.msh"
-    mesh_info = build_contraction(case.geometry, case.mesh, msh)
-    convert_mesh(cfd, msh)
-    stl = write_wall_stls(case.geometry, case.stl, run_dir / "DEM" / "meshes")
-    inlet = write_inlet_profile(cfd, case.fluid, case.geometry.D1 / 2, case.flow.inlet_velocity)
-    facts = {"cells": mesh_info["cells"], "stl_triangles": stl, **inlet, "wall_time_mesh_s": time.perf_counter() - t0}
-    atomic_write_json(cfd / "mesh-summary.json", facts)
+    with _status_on_failure(run_dir, "mesh"):
+        laminar = case.fluid.turbulence == "laminar"
+        render_tree([FOAM_TEMPLATES / "steadyFlow"], cfd, flow_template_values(case), rename={"0.RAS": "0"},
+                    skip={"0.RAS"} if laminar else set())
+        msh = cfd / "mesh" / "contraction.msh"
+        mesh_info = build_contraction(case.geometry, case.mesh, msh)
+        convert_mesh(cfd, msh)
+        stl = write_wall_stls(case.geometry, case.stl, run_dir / "DEM" / "meshes")
+        inlet = write_inlet_profile(cfd, case.fluid, case.geometry.D1 / 2, case.flow.inlet_velocity)
+        facts = {"cells": mesh_info["cells"], "stl_triangles": stl, **inlet,
+                 "wall_time_mesh_s": time.perf_counter() - t0}
+        atomic_write_json(cfd / "mesh-summary.json", facts)
+    _set_status(run_dir, "mesh-done")
     return facts
+
+
+def _set_status(run_dir: Path, status: str, **extra: Any) -> None:
+    path = run_dir / "run.json"
+    try:
+        meta = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return
+    meta["status"] = status
+    meta.update(extra)
+    atomic_write_json(path, meta)
+
+
+@contextmanager
+def _status_on_failure(run_dir: Path, step: str) -> Iterator[None]:
+    """run.json says ``<step>-failed`` (and why) when the step raises, never 'running' for a dead step."""
+    try:
+        yield
+    except BaseException as exc:
+        _set_status(run_dir, f"{step}-failed", failure=" ".join(str(exc).split()) or type(exc).__name__)
+        raise
 
 
 def solve_flow(case: Case, run_dir: str | Path) -> dict:
@@ -141,7 +168,9 @@ def solve_flow(case: Case, run_dir: str | Path) -> dict:
     cfd = run_dir / "flow"
     facts = json.loads((cfd / "mesh-summary.json").read_text())
     t0 = time.perf_counter()
-    solve(cfd, case.np)
+    _set_status(run_dir, "flow-running")
+    with _status_on_failure(run_dir, "flow"):
+        solve(cfd, case.np)
     summary = flow_summary(case, cfd) | facts | {
         "np": case.np, "wall_time_solve_s": time.perf_counter() - t0,
         "wall_time_total_s": facts["wall_time_mesh_s"] + time.perf_counter() - t0,
@@ -155,6 +184,7 @@ def solve_flow(case: Case, run_dir: str | Path) -> dict:
               file=sys.stderr)
     meta = json.loads((run_dir / "run.json").read_text())
     meta["status"] = "flow-done"
+    meta.pop("failure", None)
     atomic_write_json(run_dir / "run.json", meta)
     return summary
 

@@ -19,6 +19,15 @@ class FoamError(RuntimeError):
     """An OpenFOAM (or mpirun) step failed; the message names the step and its log."""
 
 
+def foam_path_problem(path: Path) -> str:
+    """Why OpenFOAM cannot run a case under ``path`` ('' when it can): it splits its arguments and file names
+    at white space, so a case path with a space, tab or newline fails deep inside gmshToFoam or the solver."""
+    text = str(Path(path).resolve())
+    if any(c.isspace() for c in text):
+        return f"{text} has white space in its path, which OpenFOAM cannot use; choose a path without spaces"
+    return ""
+
+
 def foam_env() -> dict[str, str]:
     """Environment for the Debian OpenFOAM binaries: they need WM_PROJECT_DIR to find etc/controlDict."""
     env = dict(os.environ)

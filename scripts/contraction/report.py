@@ -1,12 +1,12 @@
 """The study report: all finished members of ``runs/<study>/`` aggregated into ``runs/<study>/report/``.
 
     report/report.md, report.html     the report (Markdown, and HTML from it)
-    report/profiles/                  repeats_<fluid>_u<U>.csv (+ _annulus): mean, std, 95 % CI per bin over the
+    report/profiles/                  repeats_<fluid>_u<U>.csv (+ _annulus): mean, std, 95 % bootstrap interval per bin over the
                                       repeats of each velocity x fluid group (erosion-post aggregate_repeats,
                                       the same function as ``erosion-post analyze --profiles``, applied to the
                                       members' own analysis/ without re-analysing them), repeats.json
     report/claims/                    claims.csv, claims.md (``erosion-post compare``)
-    report/figures/                   fig10a ... fig20 PNGs with confidence bands (``erosion-post figures``)
+    report/figures/                   fig08 ... fig20 PNGs with confidence bands (``erosion-post figures``)
     report/members.csv                status, parameters and wall times of every member
 
 A member counts when its pipeline finished (``.done/member``) and its ``analysis/summary.json`` exists; all
@@ -38,8 +38,13 @@ from .study import (SWEEP_LOG, Member, StudyError, failure_reason, is_finished, 
 STEPS = ("mesh", "flow", "dem", "coupled", "analyze")
 #: the figure files of ``erosion-post figures`` and the paper's figure each stands for
 FIGURES: dict[str, str] = {
-    "fig10a_normal_velocity_loss.png": "Fig. 10a: normal impact velocity and its loss rate (Eq. 27)",
-    "fig10b_tangential_velocity_loss.png": "Fig. 10b: tangential impact velocity and its loss rate (Eq. 27)",
+    "fig08_depth_difference.png": "Fig. 8: erosion-depth difference base minus crosslinked, absolute and normalised "
+                                  "by its maximum",
+    "fig09_contact_classes.png": "Wall contacts per bin: bounces, slides, landings; slide duration and length",
+    "fig10a_normal_velocity_loss.png": "Fig. 10a: normal impact velocity and its loss rate (Eq. 27) at the end of "
+                                       "the first bounce, total and wall only",
+    "fig10b_tangential_velocity_loss.png": "Fig. 10b: tangential impact velocity and its loss rate (Eq. 27), total "
+                                           "and wall only",
     "fig11a_crater_depth.png": "Fig. 11a: crater depth of single impacts (Eq. 21), independent and cluster-updated",
     "fig11b_erosion_depth.png": "Fig. 11b: erosion depth, independent vs cluster impacts (Eq. 30-33)",
     "fig12_release_time.png": "Fig. 12: release time of layer-I particles",
@@ -158,6 +163,7 @@ def run_erosion_post(args: Sequence[str]) -> None:
 def write_profiles(run_dirs: Sequence[Path], out: Path) -> list[dict[str, Any]]:
     """Over-repeats profiles per (fluid, velocity) group, like ``erosion-post analyze --profiles``."""
     from erosion_post.errors import InputError
+    from erosion_post.profiles import REPEATS_INTERVAL
     from erosion_post.results import group_runs, load_analysed
 
     try:
@@ -171,7 +177,8 @@ def write_profiles(run_dirs: Sequence[Path], out: Path) -> list[dict[str, Any]]:
                           "files": [f"repeats_{g.slug}.csv", f"repeats_{g.slug}_annulus.csv"]})
     except InputError as exc:
         raise StudyError(f"profiles: {exc}") from None
-    (out / "repeats.json").write_text(json.dumps({"groups": index, "confidence": 0.95}, indent=2) + "\n")
+    (out / "repeats.json").write_text(json.dumps({"groups": index, "confidence": 0.95,
+                                                 "interval": REPEATS_INTERVAL}, indent=2) + "\n")
     return index
 
 
@@ -274,28 +281,113 @@ def confusion_section(members: Sequence[MemberInfo]) -> list[str]:
     return lines + [""]
 
 
+def _exposures(members: Sequence[MemberInfo]) -> str:
+    values = sorted({float(v) for m in members
+                     if isinstance(m.summary.get("wall_loss"), Mapping)
+                     and isinstance(v := m.summary["wall_loss"].get("exposure_time_s"), (int, float))})
+    return " / ".join(f"{v:g}" for v in values) + " s" if values else "unknown"
+
+
+def assumptions_section(members: Sequence[MemberInfo]) -> list[str]:
+    """The analysis's assumptions the paper does not fix (erosion-post summary.json ``assumptions``): the value
+    the members used, and what each decides."""
+    lines = ["## Assumptions behind the numbers", "",
+             "The paper does not fix these; each decides some of the reported numbers (the claims table's `depends "
+             "on` column names them per claim). Values as the members' analyses used them "
+             "(`analysis/summary.json`, `assumptions`).", ""]
+    from erosion_post.assumptions import run_assumptions
+
+    rows: dict[str, list[Any]] = {}
+    for m in members:
+        # analyses made before summary.json recorded them: the same values from its parameters
+        recorded = m.summary.get("assumptions") or (run_assumptions(m.summary) if m.summary else {})
+        for key, a in recorded.items():
+            if not isinstance(a, Mapping):
+                continue
+            value = a.get("value")
+            text = f"{value:g} {a.get('unit', '')}".strip() if isinstance(value, (int, float)) else str(value)
+            row = rows.setdefault(key, [a.get("label", key), set(), a.get("source", ""), a.get("why", "")])
+            row[1].add(text)
+    if not rows:
+        return lines + ["Not available: no finished member has an analysis summary.", ""]
+    lines += md_table(["assumption", "value", "source", "what it decides"],
+                      [[r[0], ", ".join(sorted(r[1])), r[2], r[3]] for r in rows.values()])
+    return lines + [""]
+
+
+def contacts_section(members: Sequence[MemberInfo]) -> list[str]:
+    """Reducing-wall contacts by class per group (erosion-post summary.json ``contacts``)."""
+    lines = ["## Wall contacts: bounces, slides, landings", "",
+             "Every contact with the reducing wall is classified (erosion-post `contacts.py`): a *bounce* separates "
+             "within a few Hertz contact times, a *slide* stays in contact, a *landing* is a re-contact after a short "
+             "hop. The loss rates (Eq. 27) and release times use the bounces at the end of their first normal bounce; "
+             "erosion and craters use every impact (landings are no impacts of their own). Fig. 9 shows the classes "
+             "per bin.", ""]
+    groups: dict[tuple[str, float], dict[str, Any]] = {}
+    for m in members:
+        c = m.summary.get("contacts")
+        if not isinstance(c, Mapping):
+            continue
+        g = groups.setdefault(group_key(m), {"bounce": 0, "slide": 0, "landing": 0, "no_rebound": 0,
+                                             "tr": [], "runs": 0})
+        g["runs"] += 1
+        for k in ("bounce", "slide", "landing"):
+            g[k] += int(c.get(k) or 0)
+        g["no_rebound"] += int(c.get("leaders_without_rebound") or 0)
+        if isinstance(c.get("release_time_range_s"), list):
+            g["tr"] += c["release_time_range_s"]
+    if not groups:
+        return lines + ["Not available: the members' analyses predate the contact classes.", ""]
+    rows = []
+    for (fluid, u), g in sorted(groups.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        total = g["bounce"] + g["slide"] + g["landing"]
+        share = (lambda n: f"{n} ({100 * n / total:.0f} %)") if total else (lambda n: str(n))
+        tr = f"{min(g['tr']):.3g} - {max(g['tr']):.3g}" if g["tr"] else "n/a"
+        rows.append([fluid, f"{u:g}", g["runs"], share(g["bounce"]), share(g["slide"]), share(g["landing"]),
+                     g["no_rebound"], tr])
+    lines += md_table(["fluid", "u (m/s)", "runs", "bounces", "slides", "landings", "leaders without rebound",
+                       "release time range (s)"], rows)
+    return lines + [""]
+
+
 def depth_difference_section(claims: Sequence[Mapping[str, str]], members: Sequence[MemberInfo]) -> list[str]:
+    exposure = _exposures(members)
     lines = ["## Base vs crosslinked fluid: erosion-depth difference", "",
              "Largest per-bin difference of the mean erosion depth (paper model, `depth_paper_um`) base fluid minus "
              "crosslinked fluid over 0-5.5 mm, next to the experiment's maximum measured difference "
-             "(Sec. 3.3, Fig. 8).", ""]
+             f"(Sec. 3.3, Fig. 8). **The absolute depths assume an exposure time of {exposure}** (and the particle "
+             "concentration; see *Assumptions*): they are proportional to it, and the paper does not give the "
+             "duration of its test. `matching exposure` is the exposure that would give the experiment's value: "
+             "one exposure for all three velocities is what a calibrated model would need. The ratios between "
+             "velocities and the shape along the radius do not depend on it.", ""]
     groups = {group_key(m) for m in members}
-    rows = [c for c in claims if c.get("id", "").startswith("exp-dmax-")]
     both = sorted({u for f, u in groups if f == "base"} & {u for f, u in groups if f == "crosslinked"})
     if not both:
         have = ", ".join(f"{f} u={u:g} m/s" for f, u in sorted(groups)) or "none"
         lines += [f"Not available: needs finished base and crosslinked members at the same inlet velocity "
                   f"(finished groups: {have}). The experiment's values are listed for reference.", ""]
+    by_id = {c.get("id", ""): c for c in claims}
     table = []
-    for c in sorted(rows, key=lambda c: _num(c.get("inlet_velocity")) or 0.0):
+    for c in sorted((c for c in claims if c.get("id", "").startswith("exp-dmax-")),
+                    key=lambda c: _num(c.get("inlet_velocity")) or 0.0):
         u = _num(c.get("inlet_velocity"))
         n_base = sum(1 for m in members if group_key(m) == ("base", u))
         n_cross = sum(1 for m in members if group_key(m) == ("crosslinked", u))
-        table.append([fmt(u), c.get("paper") or fmt(c.get("paper_min")), fmt(c.get("ours")), _within(c.get("within", "")),
-                      f"{n_base} / {n_cross}", c.get("basis", "")])
-    lines += md_table(["u (m/s)", "experiment (um)", "ours (um)", "within", "runs base / crosslinked", "basis"], table)
-    if both:
-        lines += ["", "The other values of the study's velocities are in the claims table (`exp-trend`)."]
+        ratio = by_id.get(f"exp-dratio-{c.get('inlet_velocity')}", {})
+        table.append([fmt(u), c.get("paper") or fmt(c.get("paper_min")), fmt(c.get("ours")),
+                      _within(c.get("within", "")), fmt(c.get("matching_exposure_s")),
+                      ratio.get("paper", "1 (reference)" if u == 2.5 else ""),
+                      fmt(ratio.get("ours")) if ratio else ("1" if u == 2.5 else ""),
+                      _within(ratio.get("within", "")) if ratio else "", f"{n_base} / {n_cross}"])
+    lines += md_table(["u (m/s)", "experiment (um)", f"ours (um, exposure {exposure})", "within",
+                       "matching exposure (s)", "experiment ratio to 2.5 m/s", "our ratio", "ratio within",
+                       "runs base / crosslinked"], table)
+    shape = [by_id[k] for k in ("exp-trend", "exp-peak-inner") if k in by_id]
+    if shape:
+        lines += ["", "Shape along the radius (free of the exposure and the concentration): " + "; ".join(
+            f"{c.get('quantity', '')}: ours {fmt(c.get('ours'))}, paper {c.get('paper', '')} "
+            f"({'within' if c.get('within') == 'True' else 'not within' if c.get('within') == 'False' else 'n/a'})"
+            for c in shape) + ". Fig. 8 below shows the difference profiles, absolute and normalised by their maximum."]
     return lines + [""]
 
 
@@ -303,23 +395,38 @@ def claims_section(claims: Sequence[Mapping[str, str]]) -> list[str]:
     lines = ["## Claims: the paper's stated values against this study", "",
              "Every stated value of the shipped reference table (`erosion-post compare`; inner edge = 0-1 mm, outer "
              "= 4.5-5.5 mm; stated numbers within at +-10 %, '~' numbers at +-25 %, trends by the sign of "
-             "Spearman's rho). `n/a`: the study lacks the members the claim needs.", ""]
+             "Spearman's rho). `n/a`: the study lacks the members the claim needs. `depends on`: the assumptions "
+             "the paper does not fix that decide our value (see *Assumptions*); `none` marks a comparison free of "
+             "them. An absolute depth is proportional to the exposure time: `matching exposure` is the one that "
+             "would give the paper's value.", ""]
     rows = [[c.get("id", ""), c.get("quantity", ""), c.get("inlet_velocity", ""), c.get("paper", ""),
-             fmt(c.get("ours")), c.get("unit", ""), _within(c.get("within", "")), c.get("basis", "")] for c in claims]
-    lines += md_table(["id", "quantity", "u (m/s)", "paper", "ours", "unit", "within", "basis"], rows)
+             fmt(c.get("ours")), c.get("unit", ""), _within(c.get("within", "")), c.get("depends_on", ""),
+             fmt(c.get("matching_exposure_s")), c.get("basis", "")] for c in claims]
+    lines += md_table(["id", "quantity", "u (m/s)", "paper", "ours", "unit", "within", "depends on",
+                       "matching exposure (s)", "basis"], rows)
     judged = [c for c in claims if c.get("within") in ("True", "False")]
+    free = [c for c in judged if c.get("depends_on") == "none"]
     lines += ["", f"{sum(c['within'] == 'True' for c in judged)} of {len(judged)} judged claims within; "
-              f"{len(claims) - len(judged)} not judged (n/a)."]
+              f"{len(claims) - len(judged)} not judged (n/a). Of the judged claims free of the assumptions, "
+              f"{sum(c['within'] == 'True' for c in free)} of {len(free)} are within."]
     return lines + [""]
 
 
-def figures_section(figure_files: Sequence[str]) -> list[str]:
-    lines = ["## Figures (equivalents of the paper's Fig. 10-18 and 20)", "",
-             "Per-bin mean over the repeats of each fluid x velocity group with its 95 % Student-t confidence band "
-             "(no band for a group with a single repeat), against the distance L from the inner edge.", ""]
+#: the figures that show absolute erosion depths (scaled to the assumed exposure time)
+DEPTH_FIGURES = ("fig08_depth_difference.png", "fig11b_erosion_depth.png", "fig18_depth_vs_u.png")
+
+
+def figures_section(figure_files: Sequence[str], exposure: str = "unknown") -> list[str]:
+    lines = ["## Figures (equivalents of the paper's Fig. 8, 10-18 and 20)", "",
+             "Per-bin mean over the repeats of each fluid x velocity group with its 95 % bootstrap percentile band "
+             "over the repeats (it stays within the quantity's range; no band for a group with a single repeat), "
+             "against the distance L from the inner edge.", ""]
     for name in figure_files:
         caption = FIGURES.get(name, name)
-        lines += [f"### {caption}", "", f"![{caption}](figures/{name})", ""]
+        lines += [f"### {caption}", ""]
+        if name in DEPTH_FIGURES:
+            lines += [f"Absolute depths for an assumed exposure time of {exposure} (proportional to it).", ""]
+        lines += [f"![{caption}](figures/{name})", ""]
     missing = [n for n in FIGURES if n not in figure_files]
     if missing:
         lines += [f"Not produced: {', '.join(missing)}.", ""]
@@ -411,7 +518,10 @@ def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[M
     cols = ["level", "wall_cell_d", "cells", "n_touching", "speed", "vn", "vt", "angle_deg", "crater_max_um",
             "depth_peak_um"]
     lines += md_table(cols, [[f"{int(lv['cells']):,}" if c == "cells" and lv.get(c) is not None else fmt(lv.get(c))
-                              for c in cols] for lv in levels]) + [""]
+                              for c in cols] for lv in levels])
+    lines += ["", f"`depth_peak_um` is an absolute erosion depth for the assumed exposure time of "
+              f"{_exposures(infos)} (see *Assumptions*); the velocities and crater depths depend on no assumption "
+              "but the crater pressure (crater depth).", ""]
     acc = convergence.get("acceptance", {})
     lines += md_table(["check", "relative difference", "tolerance", "within"],
                       [[k, fmt(v.get("difference")), fmt(v.get("tolerance")), "yes" if v.get("within") else "no"]
@@ -430,15 +540,17 @@ def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claim
     finished = [m for m in infos if m.finished]
     groups = ", ".join(f"{g['fluid']} u={g['inlet_velocity']:g} m/s ({len(g['runs'])} repeat(s))" for g in profile_index)
     lines = [f"# Study {study.get('study', '')}: CFD-DEM erosion of the sudden contraction", "",
-             "Cheng et al., Materials 2018, 11, 1858 (`shared/docs/paper-model.md`), reproduced with the toolkit: "
+             "Cheng et al., Materials 2018, 11, 1858, reproduced with the toolkit: "
              "OpenFOAM liquid, LIGGGHTS particles, erosion-post analysis.", "",
              f"{len(finished)} of {len(infos)} members finished and are aggregated here; groups: {groups}.", ""]
     lines += metadata_section(study, infos, generated)
     lines += convergence_section(convergence, finished)
+    lines += assumptions_section(finished)
+    lines += contacts_section(finished)
     lines += claims_section(claims)
     lines += depth_difference_section(claims, finished)
     lines += confusion_section(finished)
-    lines += figures_section(figure_files)
+    lines += figures_section(figure_files, _exposures(finished))
     lines += members_section(infos)
     lines += skipped_section(infos)
     lines += ["## Files", "",

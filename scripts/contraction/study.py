@@ -16,7 +16,6 @@ from __future__ import annotations
 import copy
 import fcntl
 import json
-import math
 import os
 import queue
 import re
@@ -35,8 +34,10 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import tomli_w
 
-from .caseconfig import FLUIDS, MESH_PRESETS, CaseError, apply_overrides, parse_case
-from .member import done_marker
+from .caseconfig import (FLUIDS, INLET_VELOCITY_RANGE, MESH_PRESETS, CaseError, apply_overrides, parse_case,
+                         read_case_file)
+from .foamrun import foam_path_problem
+from .member import done_marker, stale_step
 
 MEMBER_FILE = "member.toml"
 STUDY_FILE = "study.json"
@@ -99,19 +100,25 @@ def check_study_name(name: str) -> str:
     return name
 
 
+_DECIMAL = re.compile(r"^(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+
+
 def parse_velocities(text: str) -> tuple[float, ...]:
-    """Comma list of inlet velocities (m/s), each > 0, no duplicates."""
+    """Comma list of inlet velocities (m/s): plain decimal numbers (no '2_5', no 'inf') within the case file's
+    range, each giving its own member name."""
+    lo, hi = INLET_VELOCITY_RANGE
     out: list[float] = []
     for word in (w.strip() for w in text.split(",")):
-        try:
-            u = float(word)
-        except ValueError:
+        if not _DECIMAL.match(word):
             raise StudyError(f"--velocities {text!r}: {word!r} is not a number; allowed: comma list of "
-                             "positive velocities in m/s, e.g. 1.5,2.5,3.5") from None
-        if not math.isfinite(u) or u <= 0:
-            raise StudyError(f"--velocities {text!r}: {word} is out of range; allowed: velocities > 0 m/s")
-        if any(math.isclose(u, v) for v in out):
-            raise StudyError(f"--velocities {text!r}: {u:g} is given twice")
+                             "positive velocities in m/s, e.g. 1.5,2.5,3.5")
+        u = float(word)
+        if not lo <= u <= hi:
+            raise StudyError(f"--velocities {text!r}: {word} is out of range; allowed: {lo:g} to {hi:g} m/s")
+        same = [v for v in out if member_name(v, "f", 1) == member_name(u, "f", 1)]
+        if same:
+            raise StudyError(f"--velocities {text!r}: {word} and {same[0]:g} are the same velocity to the member "
+                             f"names' 6 digits (u{u:g}); give each once")
         out.append(u)
     return tuple(out)
 
@@ -135,12 +142,10 @@ def _positive(option: str, value: int, lo: int = 1) -> int:
 
 
 def read_case_raw(path: Path) -> dict[str, Any]:
-    if not path.is_file():
-        raise StudyError(f"case file {path} not found")
     try:
-        return tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise StudyError(f"{path}: not valid TOML: {exc}") from None
+        return read_case_file(path)
+    except CaseError as exc:
+        raise StudyError(str(exc)) from None
 
 
 def _get(raw: Mapping[str, Any], dotted: str) -> Any:
@@ -190,6 +195,10 @@ def common_raw(spec: SweepSpec) -> dict[str, Any]:
         raw = apply_overrides(raw, [*spec.overrides, f"mesh.preset={spec.preset!r}"])
     except CaseError as exc:
         raise StudyError(str(exc)) from None
+    release = raw.get("release")
+    if isinstance(release, dict) and isinstance(release.get("velocity_file"), str) and release["velocity_file"]:
+        # a relative velocity file is the case file's: the members live elsewhere
+        release["velocity_file"] = str((spec.case.parent / release["velocity_file"]).resolve())
     if isinstance(raw.get("mesh"), dict):   # a preset replaces the individual counts of the case file
         for key in MESH_PRESETS[spec.preset]:
             if not any(o.split("=", 1)[0].strip() == f"mesh.{key}" for o in spec.overrides):
@@ -265,6 +274,9 @@ def _sort_key(m: Member) -> tuple[float, str, int]:
 def plan_render(spec: SweepSpec, runs_dir: Path, *, force: bool = False) -> RenderPlan:
     """Validate every member and compare it with what is on disk; raises StudyError before any write."""
     study_dir = runs_dir / spec.study
+    problem = foam_path_problem(study_dir)
+    if problem:
+        raise StudyError(f"--runs-dir: {problem}")
     common = common_raw(spec)
     wanted = members_of(spec)
     raws = {m.name: member_raw(common, m, spec.study) for m in wanted}
@@ -438,7 +450,7 @@ def _now() -> str:
 def run_member(member_dir: Path, np: int, children: _Children, command: CommandFn = member_command) -> MemberResult:
     """Run one member (unless finished), its output to <member>/log.sweep, its status to sweep.json."""
     name = member_dir.name
-    if is_finished(member_dir):
+    if is_finished(member_dir) and not stale_step(member_dir):
         return MemberResult(name, "skipped")
     member_dir.mkdir(parents=True, exist_ok=True)
     lock_fh = open(member_dir / ".sweep.lock", "w")

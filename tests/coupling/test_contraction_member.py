@@ -91,7 +91,10 @@ def test_two_mpi_ranks_give_the_same_impacts(serial, tmp_path):
     run = _member(tmp_path, flow_from=serial)
     _run(run, "--np", "2")
     assert (run / "CFD/processor1").is_dir()
-    _same_table(serial, run, rtol=1e-9)
+    # the same events; the values to round-off: on two ranks the forces sum in another order, and the stiff
+    # contacts amplify that over the run to a few 1e-8 (the spin and normal of a grazing contact at 0.018 s),
+    # deterministically; a real parallel defect moves values by orders more
+    _same_table(serial, run, rtol=1e-7)
 
 
 def test_face_plane_and_tetrahedral_cell_search_give_the_same_impacts(serial, tmp_path):

@@ -36,7 +36,8 @@ def _outputs(run_dir):
 def test_known_answer_profile(tmp_path, capsys):
     run = _run(tmp_path)
     assert main(["analyze", str(run), "--quiet"]) == 0
-    assert _outputs(run) == ["erosion_map.vtk", "impacts.csv", "profile.csv", "profile_annulus.csv", "summary.json"]
+    assert _outputs(run) == ["contacts.csv", "erosion_map.vtk", "impacts.csv", "profile.csv", "profile_annulus.csv",
+                            "summary.json"]
     imp = pd.read_csv(run / "analysis" / "impacts.csv")
     assert set(REQUIRED) <= set(imp.columns) and len(imp) == 16
     prof = pd.read_csv(run / "analysis" / "profile.csv")
@@ -128,7 +129,7 @@ def test_degrades_without_snapshots_collisions_stl(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "snapshots.csv absent: no interference classification" in err
     assert "collisions.csv absent" in err and "reducingWall.stl absent" in err
-    assert _outputs(run) == ["impacts.csv", "profile.csv", "profile_annulus.csv", "summary.json"]
+    assert _outputs(run) == ["contacts.csv", "impacts.csv", "profile.csv", "profile_annulus.csv", "summary.json"]
     imp = pd.read_csv(run / "analysis" / "impacts.csv")
     assert imp["clustered"].isna().all()
     assert np.allclose(imp["er_paper"], imp["er_paper_indep"])
@@ -228,8 +229,11 @@ def test_repeats_compare_figures(tmp_path, capsys):
     assert main(["compare", *runs, "--out", str(tmp_path / "cmp"), "--measured", str(measured),
                  "--measured-velocity", "2.5", "--quiet"]) == 0
     claims = pd.read_csv(tmp_path / "cmp" / "claims.csv")
-    assert len(claims) == 28 and {"id", "paper", "ours", "within"} <= set(claims.columns)
-    assert claims.set_index("id").loc["pn", "within"]
+    assert len(claims) == 33 and {"id", "paper", "ours", "within", "depends_on", "matching_exposure_s"} <= set(claims.columns)
+    by_id = claims.set_index("id")
+    assert by_id.loc["pn", "within"]
+    assert by_id.loc["exp-dmax-2.5", "depends_on"].startswith("exposure time = 3600 s; particle concentration = ")
+    assert by_id.loc["kappa-n-inner", "depends_on"] == "none" and by_id.loc["crater-ratio", "depends_on"] == "none"
     metrics = pd.read_csv(tmp_path / "cmp" / "metrics.csv")
     assert {"depth_paper_um", "depth_paper_indep_um"} <= set(metrics["quantity"])
     assert (tmp_path / "cmp" / "claims.md").read_text().startswith("# Claims")
@@ -244,7 +248,7 @@ def test_repeats_compare_figures(tmp_path, capsys):
 
     assert main(["figures", *runs, "--out", str(tmp_path / "figs"), "--quiet"]) == 0
     pngs = sorted(p.name for p in (tmp_path / "figs").glob("*.png"))
-    assert len(pngs) == 12 and all((tmp_path / "figs" / p).read_bytes()[:4] == b"\x89PNG" for p in pngs)
+    assert len(pngs) == 14 and all((tmp_path / "figs" / p).read_bytes()[:4] == b"\x89PNG" for p in pngs)
     # figures/compare on a run that was never analysed: clear error
     raw = _run(tmp_path, "raw")
     assert main(["figures", str(raw), "--out", str(tmp_path / "f2"), "--quiet"]) != 0

@@ -6,7 +6,7 @@ import pytest
 
 from erosion_post.interference import (
     InterferenceParams, Leaders, analyse_pairs, closed_gap, contact_travel, critical_distance,
-    critical_distance_release, find_followers, first_contact_normal, release_time, snapshot_at_or_before,
+    critical_distance_release, find_followers, first_contact_normal, rebounds, release_time, snapshot_at_or_before,
 )
 from fixtures import eventgen as eg
 
@@ -17,7 +17,10 @@ M = 1850.0 * np.pi * D**3 / 6  # 2.6602e-7 kg
 def test_release_and_critical_distance_by_hand():
     # i rebounds at 0.3 m/s: t_r = d / 0.3 = 2.1667e-3 s
     tr = release_time(np.array([0.3, 0.0, -0.1]), D)
-    assert tr[0] == pytest.approx(2.16667e-3, rel=1e-5) and np.isinf(tr[1:]).all()
+    assert tr[0] == pytest.approx(2.16667e-3, rel=1e-5) and np.isnan(tr[1:]).all()  # no rebound: no release time
+    # a rebound below 5 % of the normal impact velocity is none either
+    assert rebounds(np.array([1.0, 1.0]), np.array([0.04, 0.06])).tolist() == [False, True]
+    assert np.isnan(release_time(np.array([0.04]), D, rebounds(np.array([1.0]), np.array([0.04]))))[0]
     # j at 1.0 m/s to the wall, i leaving at 0.3: c_z = 1.3 -> L_z = 1.3 * 2.1667e-3 = 2.8167e-3 m
     # catching up at c_y = 0.5 m/s -> L_y = 1.0833e-3 m
     # Eq. 25: L_pr = sqrt((1.0833e-3 - 0.65e-3)^2 + (2.8167e-3 - 0.65e-3)^2) = sqrt(1.8778e-7 + 4.6944e-6) = 2.2096e-3

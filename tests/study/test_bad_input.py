@@ -27,7 +27,7 @@ def _one_line(r) -> str:
     (["--study", "s", "--repeats", "0"], ["--repeats 0", "integer >= 1"]),
     (["--study", "s", "--repeats", "-3"], ["--repeats -3", "integer >= 1"]),
     (["--study", "s", "--velocities", "2.5,fast"], ["--velocities", "'fast'", "positive velocities"]),
-    (["--study", "s", "--velocities", "0,2.5"], ["--velocities", "> 0"]),
+    (["--study", "s", "--velocities", "0,2.5"], ["--velocities", "allowed: 0.01 to 100 m/s"]),
     (["--study", "s", "--preset", "huge"], ["--preset", "coarse, medium, fine"]),
     (["--study", "a/b"], ["--study", "letters, digits"]),
     (["--study", "s", "--set", "fluid.name=base"], ["fluid.name", "--fluids"]),

@@ -54,7 +54,17 @@ def test_report_sections(tiny_study):
     table = _section(md, "Claims")
     for cid in claims["id"]:
         assert re.search(rf"^\| {re.escape(cid)} \|", table, re.M), cid
-    assert "| id | quantity | u (m/s) | paper | ours | unit | within | basis |" in table
+    assert ("| id | quantity | u (m/s) | paper | ours | unit | within | depends on | matching exposure (s) | basis |"
+            in table)
+    dmax = next(ln for ln in table.splitlines() if ln.startswith("| exp-dmax-2.5 |"))
+    assert "exposure time = 3600 s" in dmax
+    assert "| none |" in next(ln for ln in table.splitlines() if ln.startswith("| kappa-n-inner |"))
+    assert "Of the judged claims free of the assumptions" in table
+    contacts = _section(md, "Wall contacts: bounces, slides, landings")
+    assert "| fluid | u (m/s) | runs | bounces | slides | landings | leaders without rebound |" in contacts
+    assumptions = _section(md, "Assumptions behind the numbers")
+    for label in ("exposure time", "particle concentration", "crater pressure", "release height", "contact-force"):
+        assert f"| {label}" in assumptions, label
 
     # base minus crosslinked next to the experiment's 18.37 / 11.96 / 8.43 um
     diff = _section(md, "Base vs crosslinked fluid")
@@ -64,6 +74,12 @@ def test_report_sections(tiny_study):
         assert exp in rows[u]
     ours = rows["2.5"].split("|")[3].strip()
     assert ours != "n/a" and float(ours) == float(f"{claims.set_index('id').loc['exp-dmax-2.5', 'ours']:.4g}")
+    # the exposure assumption next to the absolute depths, the matching exposure and the ratio to 2.5 m/s
+    assert "The absolute depths assume an exposure time of 3600 s" in diff
+    assert "| matching exposure (s) | experiment ratio to 2.5 m/s | our ratio |" in diff
+    assert "1.54 : 1" in rows["1.5"] and "0.70 : 1" in rows["3.5"]
+    figs = _section(md, "Figures")
+    assert figs.count("Absolute depths for an assumed exposure time of 3600 s") == 3
 
     # the confusion matrix: the members' criterion-vs-recorded counts summed
     conf = _section(md, "Interference criterion vs resolved collisions")

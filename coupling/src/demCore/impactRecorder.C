@@ -7,6 +7,7 @@
 
 #include "lammps.h"
 #include "atom.h"
+#include "update.h"
 #include "modify.h"
 #include "fix.h"
 #include "fix_mesh_surface.h"
@@ -35,6 +36,12 @@ static std::vector<EventTable::Column> impactColumns()
     c.push_back({"step_on", K::Integer});
     c.push_back({"step_off", K::Integer});
     c.push_back({"complete", K::Integer});
+    c.push_back({"step_b", K::Integer});
+    for (const char* v : {"t_b", "vx_b", "vy_b", "vz_b", "wx_b", "wy_b", "wz_b",
+                          "x_off", "y_off", "z_off", "Jx_b", "Jy_b", "Jz_b", "Jx", "Jy", "Jz", "path"})
+    {
+        c.push_back({v, K::Real});
+    }
     return c;
 }
 
@@ -45,7 +52,30 @@ ImpactRecorder::ImpactRecorder(LAMMPS_NS::LAMMPS* lmp, const RecorderSettings& s
     table_("impacts.csv", impactColumns(), {"t_on", "id", "wall"})
 {
     findMeshes();
+    findLiquidForce();
     definePerParticleState(stateId, int(meshes_.size())*Slot::size);
+}
+
+
+void ImpactRecorder::findLiquidForce()
+{
+    // present only in a coupled run (in.coupled); a DEM-only run has no liquid: zero impulse
+    LAMMPS_NS::Modify& modify = *lmp_->modify;
+    Ksl_ = modify.find_fix_property("Ksl", "property/atom", "scalar", 0, 0, "demCore impacts", false);
+    uf_ = modify.find_fix_property("uf", "property/atom", "vector", 3, 0, "demCore impacts", false);
+    drag_ = modify.find_fix_property("dragforce", "property/atom", "vector", 3, 0, "demCore impacts", false);
+    if (!(Ksl_ && uf_ && drag_)) Ksl_ = uf_ = drag_ = nullptr;
+}
+
+
+Vec3 ImpactRecorder::liquidForce(int i) const
+{
+    if (!Ksl_) return {0, 0, 0};
+    const double K = Ksl_->vector_atom[i];
+    const double* uf = uf_->array_atom[i];
+    const double* fd = drag_->array_atom[i];
+    const double* v = lmp_->atom->v[i];
+    return {K*(uf[0] - v[0]) + fd[0], K*(uf[1] - v[1]) + fd[1], K*(uf[2] - v[2]) + fd[2]};
 }
 
 
@@ -119,14 +149,22 @@ void ImpactRecorder::evaluate(long step)
         for (int i = 0; i < nLocal; ++i)
         {
             const bool touching = history->n_partner(i) > 0;
-            if (touching == bool(open[i])) continue;
+            if (!touching && !open[i]) continue;
             double* slot = st[i] + k*Slot::size;
+            if (touching && open[i])
+            {
+                during(i, step, slot);
+                continue;
+            }
             if (touching)
             {
                 onset(i, int(k), step, slot);
+                during(i, step, slot);
             }
             else
             {
+                // separated: the first bounce ends here if it had not before
+                if (slot[Slot::phase] < 1.5) endBounce(slot, step, lmp_->atom->v[i], lmp_->atom->omega[i]);
                 emit(table_, i, int(k), step, slot, true);
                 for (int s = 0; s < Slot::size; ++s) slot[s] = 0;
             }
@@ -190,6 +228,48 @@ void ImpactRecorder::onset(int i, int mesh, long step, double* slot) const
 }
 
 
+void ImpactRecorder::endBounce(double* slot, long step, const double* v, const double* w)
+{
+    slot[Slot::phase] = 2;
+    slot[Slot::stepB] = double(step);
+    for (int d = 0; d < 3; ++d)
+    {
+        slot[Slot::vB + d] = v[d];
+        slot[Slot::wB + d] = w[d];
+        slot[Slot::JB + d] = slot[Slot::J + d];
+    }
+}
+
+
+void ImpactRecorder::during(int i, long step, double* slot) const
+{
+    // The velocity at this post-force stage holds the forces of the steps before: the phase and the
+    // bounce state are judged first, then this step's liquid force and sliding are added
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+    const double* v = atom.v[i];
+    const Vec3 n{slot[Slot::n0], slot[Slot::n0 + 1], slot[Slot::n0 + 2]};
+    const double vn = v[0]*n[0] + v[1]*n[1] + v[2]*n[2];
+    if (long(slot[Slot::stepOn]) != step)
+    {
+        if (slot[Slot::phase] < 0.5 && vn > 0)
+        {
+            slot[Slot::phase] = 1;
+        }
+        else if (slot[Slot::phase] > 0.5 && slot[Slot::phase] < 1.5 && vn <= 0)
+        {
+            // the overlap stopped shrinking while still in contact: the restitution is over
+            endBounce(slot, step, v, atom.omega[i]);
+        }
+    }
+
+    const double dt = lmp_->update->dt;
+    const Vec3 f = liquidForce(i);
+    for (int d = 0; d < 3; ++d) slot[Slot::J + d] += f[d]*dt;
+    const Vec3 vt{v[0] - vn*n[0], v[1] - vn*n[1], v[2] - vn*n[2]};
+    slot[Slot::path] += norm(vt)*dt;
+}
+
+
 void ImpactRecorder::emit
 (
     EventTable& out,
@@ -213,6 +293,17 @@ void ImpactRecorder::emit
         slot[Slot::n0], slot[Slot::n0 + 1], slot[Slot::n0 + 2],
         double(on), double(step), complete ? 1.0 : 0.0
     };
+    // a contact still open at the end of the run, its first bounce not over: the state as of now
+    const bool bounced = slot[Slot::phase] > 1.5;
+    const long b = bounced ? long(slot[Slot::stepB]) : step;
+    row.push_back(double(b));
+    row.push_back(timeAt(b));
+    for (int d = 0; d < 3; ++d) row.push_back(bounced ? slot[Slot::vB + d] : atom.v[i][d]);
+    for (int d = 0; d < 3; ++d) row.push_back(bounced ? slot[Slot::wB + d] : atom.omega[i][d]);
+    for (int d = 0; d < 3; ++d) row.push_back(atom.x[i][d]);
+    for (int d = 0; d < 3; ++d) row.push_back(bounced ? slot[Slot::JB + d] : slot[Slot::J + d]);
+    for (int d = 0; d < 3; ++d) row.push_back(slot[Slot::J + d]);
+    row.push_back(slot[Slot::path]);
     out.append(row);
 }
 

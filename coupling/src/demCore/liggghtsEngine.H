@@ -11,7 +11,7 @@ Description
     recorders (impacts, collisions, near-target snapshots) evaluated every DEM
     step through a fix external pf/callback.
 
-    Facts this class relies on (shared/docs/liggghts.md): never "-screen none";
+    Facts this class relies on (docs/liggghts-coupling.md): never "-screen none";
     at least one run before the first coupling call; coupling arrays are
     [maxTag][width] with row = id-1 and start NULL; LIGGGHTS sums over ranks
     what each rank passes to it.

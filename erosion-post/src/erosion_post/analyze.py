@@ -23,6 +23,9 @@ import numpy as np
 import pandas as pd
 
 from erosion_post import collisions as coll
+from erosion_post.assumptions import depends_on_table, run_assumptions
+from erosion_post.contacts import (BOUNCE_HERTZ_FACTOR, CLASSES, LANDING_FLIGHT_RELAXATION, LANDING_VN_FRACTION,
+                                   classify_contacts, contact_scales, wall_only_velocity)
 from erosion_post.erosion import ErosionContext, get_model
 from erosion_post.erosion.paper import PaperModel
 from erosion_post.errors import InputError
@@ -34,9 +37,9 @@ from erosion_post.impact import (
     contact_force_hooke, contact_force_pressure, contact_time, crater_depth, crater_radius, loss_rate,
     rebound_ratio_normal, rebound_ratio_tangential, rebound_velocity_polynomial, sphere_mass,
 )
-from erosion_post.interference import InterferenceParams, Leaders, analyse_pairs
+from erosion_post.interference import REBOUND_MIN_FRACTION, InterferenceParams, Leaders, analyse_pairs
 from erosion_post.outputs import OutputBatch
-from erosion_post.params import DEFAULT_CONCENTRATION, AnalysisParams
+from erosion_post.params import DEFAULT_CONCENTRATION, MAX_BINS, AnalysisParams
 from erosion_post.profiles import bin_count, bin_loss_rate, bin_mean, bin_sum
 from erosion_post.readers import COLLISIONS, IMPACTS, SNAPSHOTS, read_optional_table, read_table
 from erosion_post.run_config import RunConfig, read_run_config
@@ -68,6 +71,8 @@ class RunAnalysis:
     summary: dict
     mesh: meshio.Mesh | None = None
     warnings: list[str] = field(default_factory=list)
+    #: every contact of the event table (all walls) with its class (contacts.py)
+    contacts: pd.DataFrame | None = None
 
 
 def load_inputs(run_dir: Path | str) -> RunInputs:
@@ -78,8 +83,6 @@ def load_inputs(run_dir: Path | str) -> RunInputs:
     config = read_run_config(run_dir / "run.json")
     post = run_dir / "DEM" / "post"
     impacts = read_table(post / "impacts.csv", IMPACTS)
-    if impacts.empty:
-        raise InputError(f"{post / 'impacts.csv'}: no impacts (header only)")
     warnings: list[str] = []
     snapshots, why_s = read_optional_table(post / "snapshots.csv", SNAPSHOTS)
     if why_s:
@@ -94,12 +97,31 @@ def load_inputs(run_dir: Path | str) -> RunInputs:
     return RunInputs(run_dir, config, impacts, snapshots, collisions, stl, tuple(warnings))
 
 
+def contact_classes(impacts: pd.DataFrame, config: RunConfig) -> pd.DataFrame:
+    """Every contact of the table (all walls) classified as bounce, slide or landing (contacts.py)."""
+    p, m = config.particles, config.materials
+    scales = contact_scales(p.d, p.rho, m.E_p, m.nu_p, m.E_w, m.nu_w, config.fluid.mu)
+    if impacts.empty:
+        return classify_contacts(impacts, np.zeros((0, 3)), scales)
+    try:
+        normals = unit_vectors(impacts[["nx", "ny", "nz"]].to_numpy(dtype=float), what="wall normal (nx, ny, nz)")
+    except InputError as exc:
+        raise InputError(f"impacts.csv {exc}") from None
+    return classify_contacts(impacts, normals, scales)
+
+
 def impact_kinematics(wall: pd.DataFrame, config: RunConfig, params: AnalysisParams, mass: float) -> pd.DataFrame:
     """Per-impact geometry and wall physics: L, velocity split, angle, Eq. 27, Eq. 20-22, rebound polynomials."""
     d = config.particles.d
     x = wall[["x", "y", "z"]].to_numpy(dtype=float)
     v_in = wall[["vx_in", "vy_in", "vz_in"]].to_numpy(dtype=float)
-    v_out = wall[["vx_out", "vy_out", "vz_out"]].to_numpy(dtype=float)
+    # the rebound is the state at the end of the first normal bounce (the recorder's _b columns), not the end
+    # of whatever the contact became (a slide accelerated by the liquid)
+    v_out = wall[["vx_b", "vy_b", "vz_b"]].to_numpy(dtype=float)
+    v_end = wall[["vx_out", "vy_out", "vz_out"]].to_numpy(dtype=float)
+    v_wall = wall_only_velocity(v_out, wall[["Jx_b", "Jy_b", "Jz_b"]].to_numpy(dtype=float), mass,
+                                np.asarray(config.gravity), wall["t_b"].to_numpy(dtype=float)
+                                - wall["t_on"].to_numpy(dtype=float))
     if params.normal_source == "axis":
         n = np.broadcast_to(AXIS_NORMAL, x.shape).copy()
     else:
@@ -114,6 +136,8 @@ def impact_kinematics(wall: pd.DataFrame, config: RunConfig, params: AnalysisPar
         v_out = rebound_velocity_polynomial(v_in, n, alpha)
     vn_out = normal_component(v_out, n)
     vt_out = np.linalg.norm(tangential_part(v_out, n), axis=1)
+    vn_wall = normal_component(v_wall, n)
+    vt_wall = np.linalg.norm(tangential_part(v_wall, n), axis=1)
     H = crater_depth(mass, vn_in, d, params.crater_pressure)
     if params.contact_force == "pressure":
         force = contact_force_pressure(params.crater_pressure, d, H)
@@ -127,10 +151,14 @@ def impact_kinematics(wall: pd.DataFrame, config: RunConfig, params: AnalysisPar
         "speed_in": speed_in,
         "speed_out": np.linalg.norm(v_out, axis=1),
         "vn_in": vn_in, "vt_in": vt_in, "vn_out": vn_out, "vt_out": vt_out,
+        "vn_wall": vn_wall, "vt_wall": vt_wall,
+        "vn_end": normal_component(v_end, n), "vt_end": np.linalg.norm(tangential_part(v_end, n), axis=1),
         "angle_deg": np.degrees(alpha),
         "kappa_n": loss_rate(vn_in, vn_out),
         "kappa_t": loss_rate(vt_in, vt_out),
         "kappa": loss_rate(speed_in, np.linalg.norm(v_out, axis=1)),
+        "kappa_n_wall": loss_rate(vn_in, vn_wall),
+        "kappa_t_wall": loss_rate(vt_in, vt_wall),
         "kappa_n_poly": (1.0 - rebound_ratio_normal(alpha)) * 100.0,
         "kappa_t_poly": (1.0 - rebound_ratio_tangential(alpha)) * 100.0,
         "crater_um": H * 1e6,
@@ -170,13 +198,22 @@ def analyze_run(run_dir: Path | str, params: AnalysisParams) -> RunAnalysis:
 def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
     config = inputs.config
     warnings = list(inputs.warnings)
-    wall = select_wall(inputs.impacts)
+    classes = contact_classes(inputs.impacts, config)
+    everything = pd.concat([inputs.impacts.reset_index(drop=True), classes], axis=1)
+    on_wall = select_wall(everything)
+    # landings (re-contacts after a short hop) are no impacts of their own: counted per bin, nothing else
+    landings = on_wall.loc[on_wall["contact_class"].to_numpy() == "landing"].reset_index(drop=True)
+    wall = on_wall.loc[on_wall["contact_class"].to_numpy() != "landing"].reset_index(drop=True)
     if wall.empty:
-        raise InputError(f"{inputs.run_dir / 'DEM/post/impacts.csv'}: no impacts on the reducingWall patch")
+        warnings.append(
+            f"no impact on the reducing wall ({len(inputs.impacts)} on other walls): the analysis is a result of "
+            "zero counts and zero erosion depth; the per-impact means (velocities, loss rates, crater depths) are "
+            "empty, having no impact to average")
     d = config.particles.d
     mass = params.particle_mass if params.particle_mass is not None else sphere_mass(d, config.particles.rho)
     kin, normals, v_out = impact_kinematics(wall, config, params, mass)
-    rows = pd.concat([wall[["id", "layer", "tri", "t_on", "t_off", "x", "y", "z"]], kin], axis=1)
+    rows = pd.concat([wall[["id", "layer", "tri", "t_on", "t_off", "t_b", "x", "y", "z", "contact_class",
+                            "duration_s", "flight_s", "first_contact", "hertz_time_s", "path"]], kin], axis=1)
 
     # -- interference on leader rows
     lead_layer, follow_layer = leader_and_follower_layers(config)
@@ -186,7 +223,8 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
         ids=rows["id"].to_numpy()[li], t_on=rows["t_on"].to_numpy(dtype=float)[li],
         x=wall[["x", "y", "z"]].to_numpy(dtype=float)[li], n=normals[li],
         v_in=wall[["vx_in", "vy_in", "vz_in"]].to_numpy(dtype=float)[li], v_out=v_out[li],
-        w_out=wall[["wx_out", "wy_out", "wz_out"]].to_numpy(dtype=float)[li], te=kin["te_s"].to_numpy()[li],
+        w_out=wall[["wx_b", "wy_b", "wz_b"]].to_numpy(dtype=float)[li], te=kin["te_s"].to_numpy()[li],
+        stay=(wall["t_off"].to_numpy(dtype=float) - wall["t_on"].to_numpy(dtype=float))[li],
     )
     iparams = InterferenceParams(
         d=d, mass=mass, en=config.materials.e_pp, et0=params.et0, mu=config.materials.mu_pp,
@@ -270,21 +308,31 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
     mdot = particle_mass_flow(conc, config.flow_rate)
     scale = {"mass_flow": mdot, "n_released": n_rel, "exposure_time": params.exposure_time}
 
+    if config.geometry.annulus_width / params.bin_width > MAX_BINS:
+        raise InputError(f"parameter bin_width={params.bin_width!r} m gives "
+                         f"{config.geometry.annulus_width / params.bin_width:.3g} bins over the reducing wall; "
+                         f"allowed: <= {MAX_BINS} bins")
     sample = RadialBins.uniform(params.bin_width, params.sample_length)
     annulus = RadialBins.uniform(params.bin_width, config.geometry.annulus_width)
     L_m = rows["L_mm"].to_numpy() / 1e3
     rows["bin"] = sample.assign(L_m)
-    profile = radial_profile(rows, sample, config, params, scale, rows["bin"].to_numpy())
-    profile_annulus = radial_profile(rows, annulus, config, params, scale, annulus.assign(L_m))
+    L_land = distance_from_inner_edge(landings["x"].to_numpy(dtype=float), landings["y"].to_numpy(dtype=float),
+                                      config.geometry.D2)
+    dur_land = landings["duration_s"].to_numpy(dtype=float)
+    profile = radial_profile(rows, sample, config, params, scale, rows["bin"].to_numpy(), sample.assign(L_land),
+                             dur_land)
+    profile_annulus = radial_profile(rows, annulus, config, params, scale, annulus.assign(L_m),
+                                     annulus.assign(L_land), dur_land)
 
     mesh = None
     if inputs.stl is not None:
         mesh = triangle_map(rows, inputs.stl, params, scale)
 
-    summary = _summary(inputs, params, rows, search, mass, (conc, conc_src), (n_rel, n_src), mdot)
+    summary = _summary(inputs, params, rows, search, mass, (conc, conc_src), (n_rel, n_src), mdot, len(landings))
     summary["warnings"] = warnings
     ordered = _order_columns(rows, params)
-    return RunAnalysis(inputs.run_dir, config, ordered, profile, profile_annulus, summary, mesh, warnings)
+    contacts = everything[[*CONTACT_COLUMNS]].copy()
+    return RunAnalysis(inputs.run_dir, config, ordered, profile, profile_annulus, summary, mesh, warnings, contacts)
 
 
 PER_IMPACT_MEANS = (
@@ -302,7 +350,8 @@ def _share(num: np.ndarray, den: np.ndarray) -> np.ndarray:
 
 def radial_profile(
     rows: pd.DataFrame, radial: RadialBins, config: RunConfig, params: AnalysisParams, scale: dict[str, float],
-    index: np.ndarray,
+    index: np.ndarray, landing_index: np.ndarray = np.zeros(0, np.int64),
+    landing_duration: np.ndarray = np.zeros(0),
 ) -> pd.DataFrame:
     """One row per radial bin: counts, clustered share, means of every per-impact and pair quantity,
     crater depths, erosion per model (cluster-aware and independent) and the wall-thickness loss."""
@@ -321,12 +370,29 @@ def radial_profile(
     }
     out["clustered_share"] = _share(out["n_clustered"], out["n_pairs"])
     out["n_cluster_impacts"] = bin_count(b, nb, cluster_impact)
-    out["n_no_rebound"] = bin_count(b, nb, paired & ~np.isfinite(rows["tr_s"].to_numpy()))
+    out["n_no_rebound"] = bin_count(b, nb, paired & ~rows["rebound"].to_numpy(dtype=bool, na_value=True))
     for q in PER_IMPACT_MEANS:
         out[q] = bin_mean(b, rows[q].to_numpy(), nb)
+    # the loss rates (Eq. 27) of the bounces, at the end of their first normal bounce: total, and the wall's own
+    # (the liquid's impulse removed); slides and landings are not ballistic impacts and are left out
+    cls = rows["contact_class"].to_numpy()
+    bounce = cls == "bounce"
+    sb = np.where(bounce, b, -1)
     for kappa, v_in, v_out in (("kappa_n", "vn_in", "vn_out"), ("kappa_t", "vt_in", "vt_out"),
-                               ("kappa", "speed_in", "speed_out")):
-        out[kappa] = bin_loss_rate(b, rows[v_in].to_numpy(), rows[v_out].to_numpy(), nb)
+                               ("kappa", "speed_in", "speed_out"), ("kappa_n_wall", "vn_in", "vn_wall"),
+                               ("kappa_t_wall", "vt_in", "vt_wall")):
+        out[kappa] = bin_loss_rate(sb, rows[v_in].to_numpy(), rows[v_out].to_numpy(), nb)
+    lb = np.asarray(landing_index, dtype=np.int64)
+    out["n_bounce"] = bin_count(b, nb, bounce)
+    out["n_slide"] = bin_count(b, nb, cls == "slide")
+    out["n_landing"] = bin_count(lb, nb)
+    contacts = out["n_impacts"] + out["n_landing"]
+    for c in CLASSES:
+        out[f"share_{c}"] = _share(out[f"n_{c}"], contacts)
+    out["duration_bounce_s"] = bin_mean(b, rows["duration_s"].to_numpy(), nb, bounce)
+    out["duration_slide_s"] = bin_mean(b, rows["duration_s"].to_numpy(), nb, cls == "slide")
+    out["slide_path_m"] = bin_mean(b, rows["path"].to_numpy(), nb, cls == "slide")
+    out["duration_landing_s"] = bin_mean(lb, np.asarray(landing_duration, dtype=float), nb)
     for q in PAIR_MEANS:
         out[q] = bin_mean(b, rows[q].to_numpy(), nb, paired)
     for q in DECAY_MEANS:
@@ -402,15 +468,49 @@ def _released(inputs: RunInputs, params: AnalysisParams, warnings: list[str]) ->
     return n, "distinct ids in the tables"
 
 
+def _finite_range(values: pd.Series) -> list[float] | None:
+    v = values.to_numpy(dtype=float)
+    v = v[np.isfinite(v)]
+    return [float(v.min()), float(v.max())] if v.size else None
+
+
 def _finite_stat(values: pd.Series, fn: str) -> float | None:
     v = values.to_numpy(dtype=float)
     v = v[np.isfinite(v)]
     return float(getattr(np, fn)(v)) if v.size else None
 
 
+def contact_summary(rows: pd.DataFrame, landings_count: int) -> dict:
+    """summary.json ``contacts``: the reducing wall's contacts by class, what each statistic uses and why."""
+    cls = rows["contact_class"].to_numpy()
+    paired = rows["clustered"].notna().to_numpy() if "clustered" in rows else np.zeros(len(rows), bool)
+    no_rebound = paired & ~rows["rebound"].to_numpy(dtype=bool, na_value=True) if "rebound" in rows else paired
+    return {
+        "bounce": int((cls == "bounce").sum()), "slide": int((cls == "slide").sum()), "landing": int(landings_count),
+        "leaders_without_rebound": int(no_rebound.sum()),
+        "release_time_range_s": _finite_range(rows["tr_s"]) if "tr_s" in rows else None,
+        "rules": {
+            "bounce": f"separates within {BOUNCE_HERTZ_FACTOR:g} Hertz contact times of its normal impact velocity",
+            "slide": "stays in contact longer (pressed against the wall by the liquid)",
+            "landing": (f"a new contact with the same wall after a flight shorter than {LANDING_FLIGHT_RELAXATION:g} "
+                        f"particle relaxation times, or with a normal impact velocity below "
+                        f"{LANDING_VN_FRACTION:g} of the particle's first"),
+            "rebound": (f"a leader rebounds when its normal velocity at the end of the first bounce exceeds "
+                        f"{REBOUND_MIN_FRACTION:g} of its normal impact velocity; one that does not has no release "
+                        "time and holds its place for its contact (the criterion's release distance is the gap "
+                        "its follower closes meanwhile)"),
+        },
+        "excluded": {
+            "loss rates (Eq. 27)": "slides and landings: no ballistic rebound; bounces at the end of their first "
+                                   "normal bounce, total and with the liquid's impulse removed (kappa_*_wall)",
+            "erosion, crater depth, interference": "landings: a re-contact after a short hop is no impact of its own",
+        },
+    }
+
+
 def _summary(
     inputs: RunInputs, params: AnalysisParams, rows: pd.DataFrame, search: dict, mass: float,
-    concentration: tuple[float, str], released: tuple[int, str], mdot: float,
+    concentration: tuple[float, str], released: tuple[int, str], mdot: float, landings_count: int = 0,
 ) -> dict:
     config = inputs.config
     f_below, f_above = PaperModel().discontinuity()
@@ -419,6 +519,8 @@ def _summary(
         "run_dir": str(inputs.run_dir), "case": config.case, "member": config.member, "fluid": config.fluid.name,
         "inlet_velocity": config.inlet_velocity, "seed": config.seed, "release_mode": config.release.mode,
         "particle_mass_kg": mass,
+        "no_reducing_wall_impacts": bool(rows.empty),
+        "contacts": contact_summary(rows, landings_count),
         "counts": {
             "impacts_all_walls": int(len(inputs.impacts)), "impacts_reducing_wall": int(len(rows)),
             "leaders": int(search["leaders"]), "leaders_with_snapshot": int(search["with_snapshot"]),
@@ -440,6 +542,8 @@ def _summary(
         "criterion_vs_recorded": scores_from(rows),
         "parameters": _jsonable(dataclasses.asdict(params)),
     }
+    summary["assumptions"] = run_assumptions(summary)
+    summary["depends_on"] = depends_on_table()
     return summary
 
 
@@ -479,11 +583,18 @@ def _order_columns(rows: pd.DataFrame, params: AnalysisParams) -> pd.DataFrame:
     return rows[first + rest]
 
 
+#: analysis/contacts.csv: every wall contact of the event table, its phases and its class
+CONTACT_COLUMNS = ("id", "layer", "wall", "tri", "t_on", "t_b", "t_off", "complete", "contact_class", "first_contact",
+                   "duration_s", "hertz_time_s", "flight_s", "path", "x", "y", "z", "x_off", "y_off", "z_off")
+
+
 def output_batch(analysis: RunAnalysis) -> OutputBatch:
     """The files of one analysed run, to be committed together."""
     out = analysis.run_dir / "analysis"
     batch = OutputBatch()
     batch.add_csv(out / "impacts.csv", analysis.impacts)
+    if analysis.contacts is not None:
+        batch.add_csv(out / "contacts.csv", analysis.contacts)
     batch.add_csv(out / "profile.csv", analysis.profile)
     batch.add_csv(out / "profile_annulus.csv", analysis.profile_annulus)
     if analysis.mesh is not None:

@@ -16,6 +16,7 @@ from erosion_post.errors import InputError
 from erosion_post.interference import NORMAL_MODES
 from erosion_post.outputs import OutputBatch
 from erosion_post.params import CONTACT_FORCES, NORMAL_SOURCES, REBOUNDS, AnalysisParams
+from erosion_post.profiles import REPEATS_INTERVAL
 
 PROG = "erosion-post"
 
@@ -98,8 +99,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--quiet", action="store_true")
 
     f = sub.add_parser("figures", help="PNG figures like the paper's Fig. 10-18 and 20", description=(
-        "Make PNG equivalents of the paper's Fig. 10-18 and 20 from analysed runs (grouped by fluid and "
-        "inlet velocity, mean and 95%% CI over repeats)."))
+        "Make PNG equivalents of the paper's Fig. 8, 10-18 and 20 from analysed runs (grouped by fluid and "
+        "inlet velocity, mean and 95%% bootstrap interval over repeats)."))
     f.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
     f.add_argument("--out", type=Path, required=True, metavar="DIR")
     f.add_argument("--measured", type=Path, default=None, metavar="CSV", help="measured profile to overlay (L_mm,depth_um)")
@@ -138,7 +139,8 @@ def cmd_analyze(args: argparse.Namespace) -> int:
                           aggregate_repeats([m.profile_annulus for m in members]))
             index.append({"fluid": fluid, "inlet_velocity": u, "runs": [str(m.run_dir) for m in members],
                           "files": [f"repeats_{slug}.csv", f"repeats_{slug}_annulus.csv"]})
-        batch.add_json(args.profiles / "repeats.json", {"groups": index, "confidence": 0.95})
+        batch.add_json(args.profiles / "repeats.json", {"groups": index, "confidence": 0.95,
+                                                             "interval": REPEATS_INTERVAL})
     written = batch.commit()
     if not args.quiet:
         print(f"{PROG}: wrote {len(written)} files for {len(analyses)} run(s)", file=sys.stderr)
@@ -159,7 +161,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_figures(args: argparse.Namespace) -> int:
     from erosion_post.figures import figure_batch
 
-    batch = figure_batch(args.run_dirs, args.out, measured=args.measured, quiet=args.quiet)
+    batch = figure_batch(args.run_dirs, args.out, measured=args.measured, quiet=args.quiet,
+                         warn=lambda m: _warn(m, args.quiet))
     written = batch.commit()
     if not args.quiet:
         print(f"{PROG}: wrote {len(written)} figures to {args.out}", file=sys.stderr)

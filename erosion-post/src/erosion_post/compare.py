@@ -10,6 +10,7 @@ fluid named like the claim's fluid); a claim needing runs that are absent is rep
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ import pandas as pd
 from scipy import stats
 from tqdm import tqdm
 
+from erosion_post.assumptions import CRITERION, DEPTH_SCALE, describe
 from erosion_post.errors import InputError
 from erosion_post.outputs import OutputBatch
 from erosion_post.reference import read_measured_profile, reference_values, within
@@ -149,6 +151,44 @@ def _dmax(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | No
     return float(diff["diff"].max()), "depth_paper_um, base minus crosslinked, per-bin mean over repeats"
 
 
+#: the velocity the experiment's depth differences are compared against (the ratios 1.54 : 1 : 0.70)
+RATIO_VELOCITY = 2.5
+
+
+def _dmax_ratio(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
+    u = float(row["inlet_velocity"])
+    diff, ref = _depth_difference(groups, u), _depth_difference(groups, RATIO_VELOCITY)
+    if diff is None or ref is None or diff.empty or ref.empty:
+        return None, f"n/a: needs base and crosslinked runs at {u:g} and {RATIO_VELOCITY:g} m/s"
+    den = float(ref["diff"].max())
+    if not den > 0:
+        return None, f"n/a: no positive base-minus-crosslinked depth difference at {RATIO_VELOCITY:g} m/s"
+    return float(diff["diff"].max()) / den, f"max depth difference at {u:g} over that at {RATIO_VELOCITY:g} m/s"
+
+
+def _exp_peak(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
+    peaks = []
+    for u in sorted({g.velocity for g in groups}):
+        diff = _depth_difference(groups, u)
+        if diff is not None and not diff.empty and diff["diff"].max() > 0:
+            peaks.append(float(diff["L_mm"].to_numpy()[int(np.argmax(diff["diff"].to_numpy()))]))
+    if not peaks:
+        return None, "n/a: needs base and crosslinked runs at the same velocity with a positive difference"
+    return max(peaks), f"largest L of the maximum over {len(peaks)} velocity(ies) (bin centres)"
+
+
+def _extreme_ratio(column: str) -> Claim:
+    def claim(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
+        g = _pick(groups, row["inlet_velocity"], row["fluid"])
+        if g is None:
+            return None, f"n/a: no runs at {row['inlet_velocity']} m/s"
+        prof = mean_profile(g, column)
+        if prof.empty or not prof["mean"].max() > 0:
+            return None, f"{g.label}: no data"
+        return float(prof["mean"].min() / prof["mean"].max()), f"{g.label}, per-bin mean over repeats, min / max"
+    return claim
+
+
 def _exp_trend(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
     rhos = []
     for u in sorted({g.velocity for g in groups}):
@@ -222,31 +262,67 @@ def _err_gain(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float 
     return float(gain), f"{ctx['measured_group']}: mean relative error, % points"
 
 
-CLAIMS: dict[str, Claim] = {
-    "exp-dmax-1.5": _dmax, "exp-dmax-2.5": _dmax, "exp-dmax-3.5": _dmax, "exp-trend": _exp_trend,
-    "kappa-n-inner": _region("kappa_n", "n_impacts", INNER_MM),
-    "kappa-n-outer": _region("kappa_n", "n_impacts", OUTER_MM),
-    "kappa-n-trend": _profile_trend("kappa_n", "n_impacts"),
-    "kappa-t-inner": _region("kappa_t", "n_impacts", INNER_MM),
-    "kappa-t-outer": _region("kappa_t", "n_impacts", OUTER_MM),
-    "vt-gt-vn": _ratio("vt_in", "vn_in", "n_impacts", (0.0, 5.5)),
-    "pn": _pn,
-    "crater-min": _extreme("crater_indep_um", "min"), "crater-max": _extreme("crater_indep_um", "max"),
-    "crater-trend": _profile_trend("crater_indep_um", "n_impacts"),
-    "te-vs-tr": _te_tr,
-    "release-min": _extreme("tr_s", "min"), "release-max": _extreme("tr_s", "max"),
-    "lp-trend": _profile_trend("Lp_m", "n_pairs"),
-    "clustered-inner": _region("clustered_share", "n_pairs", INNER_MM, 100.0),
-    "clustered-outer": _region("clustered_share", "n_pairs", OUTER_MM, 100.0),
-    "decay-inner": _region("lambda", "n_clustered", INNER_MM),
-    "decay-outer": _region("lambda", "n_clustered", OUTER_MM),
-    "lp-vs-u": _trend_over_u("Lp_m", "n_pairs", (0.0, 5.5)),
-    "decay-vs-u": _decay_vs_u,
-    "depth-vs-u": _trend_over_u("depth_paper_um", "n_impacts", INNER_MM),
-    "ipe-spe-inner": _ratio("v2_IPE", "v2_SPE", "n_impacts", INNER_MM),
-    "ipe-spe-outer": _ratio("v2_IPE", "v2_SPE", "n_impacts", OUTER_MM),
-    "err-gain": _err_gain,
+@dataclass(frozen=True)
+class Rule:
+    """How one claim of the reference table is computed and the assumptions (assumptions.py) it depends on."""
+
+    compute: Claim
+    depends_on: tuple[str, ...] = ()
+    #: the value is proportional to the exposure time (an absolute depth): the claims table gives the
+    #: exposure that would match the paper
+    scales_with_exposure: bool = False
+
+
+_DEPTH = (*DEPTH_SCALE, *CRITERION)
+CLAIMS: dict[str, Rule] = {
+    "exp-dmax-1.5": Rule(_dmax, _DEPTH, True), "exp-dmax-2.5": Rule(_dmax, _DEPTH, True),
+    "exp-dmax-3.5": Rule(_dmax, _DEPTH, True),
+    # ratios between velocities: the exposure time cancels; the concentration cancels when it is the same at
+    # every velocity
+    "exp-dratio-1.5": Rule(_dmax_ratio, ("concentration", *CRITERION)),
+    "exp-dratio-3.5": Rule(_dmax_ratio, ("concentration", *CRITERION)),
+    # shapes along the radius: any positive scale factor cancels
+    "exp-trend": Rule(_exp_trend, CRITERION), "exp-peak-inner": Rule(_exp_peak, CRITERION),
+    "kappa-n-inner": Rule(_region("kappa_n", "n_bounce", INNER_MM)),
+    "kappa-n-outer": Rule(_region("kappa_n", "n_bounce", OUTER_MM)),
+    "kappa-n-trend": Rule(_profile_trend("kappa_n", "n_bounce")),
+    "kappa-t-inner": Rule(_region("kappa_t", "n_bounce", INNER_MM)),
+    "kappa-t-outer": Rule(_region("kappa_t", "n_bounce", OUTER_MM)),
+    "vt-gt-vn": Rule(_ratio("vt_in", "vn_in", "n_impacts", (0.0, 5.5))),
+    "pn": Rule(_pn, ("crater_pressure",)),
+    "crater-min": Rule(_extreme("crater_indep_um", "min"), ("crater_pressure",)),
+    "crater-max": Rule(_extreme("crater_indep_um", "max"), ("crater_pressure",)),
+    # H ~ 1 / sqrt(P_n) cancels in the ratio and in the trend
+    "crater-ratio": Rule(_extreme_ratio("crater_indep_um")),
+    "crater-trend": Rule(_profile_trend("crater_indep_um", "n_impacts")),
+    "te-vs-tr": Rule(_te_tr, CRITERION),
+    "release-min": Rule(_extreme("tr_s", "min"), ("release_height",)),
+    "release-max": Rule(_extreme("tr_s", "max"), ("release_height",)),
+    # t_r = h / v_z': h cancels in the ratio
+    "release-ratio": Rule(_extreme_ratio("tr_s")),
+    "lp-trend": Rule(_profile_trend("Lp_m", "n_pairs"), CRITERION),
+    "clustered-inner": Rule(_region("clustered_share", "n_pairs", INNER_MM, 100.0), CRITERION),
+    "clustered-outer": Rule(_region("clustered_share", "n_pairs", OUTER_MM, 100.0), CRITERION),
+    "decay-inner": Rule(_region("lambda", "n_clustered", INNER_MM), CRITERION),
+    "decay-outer": Rule(_region("lambda", "n_clustered", OUTER_MM), CRITERION),
+    "lp-vs-u": Rule(_trend_over_u("Lp_m", "n_pairs", (0.0, 5.5)), CRITERION),
+    "decay-vs-u": Rule(_decay_vs_u, CRITERION),
+    "depth-vs-u": Rule(_trend_over_u("depth_paper_um", "n_impacts", INNER_MM), ("concentration", *CRITERION)),
+    "ipe-spe-inner": Rule(_ratio("v2_IPE", "v2_SPE", "n_impacts", INNER_MM)),
+    "ipe-spe-outer": Rule(_ratio("v2_IPE", "v2_SPE", "n_impacts", OUTER_MM)),
+    "err-gain": Rule(_err_gain, _DEPTH),
 }
+
+
+def matching_exposure(rule: Rule, ours: float | None, paper: float, summaries: Sequence[dict]) -> float | None:
+    """The exposure time that would make an absolute-depth claim equal the paper's value: the depth is
+    proportional to the exposure, so T x paper / ours (None when not one exposure was used or ours <= 0)."""
+    if not rule.scales_with_exposure or ours is None or not np.isfinite(ours) or ours <= 0:
+        return None
+    exposures = {s.get("wall_loss", {}).get("exposure_time_s") for s in summaries}
+    if len(exposures) != 1 or None in exposures:
+        return None
+    return float(exposures.pop()) * paper / ours
 
 
 def profile_metrics(group: RunGroup, measured: pd.DataFrame) -> pd.DataFrame:
@@ -280,17 +356,26 @@ def profile_metrics(group: RunGroup, measured: pd.DataFrame) -> pd.DataFrame:
 
 
 def claims_table(groups: list[RunGroup], ctx: dict) -> pd.DataFrame:
+    """One row per reference value: ours, within or not, the basis, the assumptions the value depends on
+    (``depends_on``: ``none`` for an assumption-free claim) and, for an absolute depth, the exposure time that
+    would match the paper's value."""
     ref = reference_values()
+    summaries = [r.summary for g in groups for r in g.runs]
+    missing = sorted(set(ref["id"]) - set(CLAIMS))
+    if missing:
+        raise InputError(f"reference_values.csv: no rule for claim(s) {', '.join(missing)}")
     rows = []
     for _, row in ref.iterrows():
-        claim = CLAIMS.get(row["id"])
-        ours, note = claim(row, groups, ctx) if claim else (None, "no rule")
+        rule = CLAIMS[row["id"]]
+        ours, note = rule.compute(row, groups, ctx)
         lo, hi = float(row["value_min"]), float(row["value_max"]) if pd.notna(row["value_max"]) else np.inf
         rows.append({
             "id": row["id"], "quantity": row["quantity"], "where": f"{row['section']} {row['figure'] if pd.notna(row['figure']) else ''}".strip(),
             "inlet_velocity": row["inlet_velocity"] if pd.notna(row["inlet_velocity"]) else "",
             "paper": row["statement"], "paper_min": lo, "paper_max": hi, "unit": row["unit"], "kind": row["kind"],
             "ours": ours, "within": within(row["kind"], ours, lo, hi, float(row["rel_tol"])), "basis": note,
+            "depends_on": describe(rule.depends_on, summaries),
+            "matching_exposure_s": matching_exposure(rule, ours, lo, summaries),
         })
     return pd.DataFrame(rows)
 
@@ -303,13 +388,17 @@ def claims_markdown(table: pd.DataFrame, metrics: pd.DataFrame | None) -> str:
 
     lines = [
         "# Claims: the paper's stated values against this analysis", "",
-        "| id | quantity | where | u (m/s) | paper | ours | unit | within | basis |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "`depends on`: the assumptions the paper does not fix that decide our value (`none`: a comparison free "
+        "of them); an absolute depth is proportional to the exposure time, and `matching exposure` is the one "
+        "that would make it equal the paper's value.", "",
+        "| id | quantity | where | u (m/s) | paper | ours | unit | within | depends on | matching exposure (s) | basis |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in table.iterrows():
         w = {True: "yes", False: "no", None: "n/a"}.get(r["within"], "n/a")
         lines.append(f"| {r['id']} | {r['quantity']} | {r['where']} | {r['inlet_velocity']} | {r['paper']} | "
-                     f"{fmt(r['ours'])} | {r['unit']} | {w} | {r['basis']} |")
+                     f"{fmt(r['ours'])} | {r['unit']} | {w} | {r['depends_on']} | {fmt(r['matching_exposure_s'])} | "
+                     f"{r['basis']} |")
     judged = table["within"].dropna()
     lines += ["", f"{int(judged.sum())} of {len(judged)} judged claims within; "
               f"{int(table['within'].isna().sum())} not judged (n/a)."]

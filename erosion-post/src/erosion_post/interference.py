@@ -85,6 +85,18 @@ class Leaders:
     v_out: np.ndarray
     w_out: np.ndarray
     te: np.ndarray
+    #: how long each leader stayed in contact (s): the time a leader that does not rebound holds its place
+    stay: np.ndarray | None = None
+
+
+#: a leader rebounds when the normal velocity at the end of its first bounce is above this fraction of its
+#: normal impact velocity; below it the liquid has taken the rebound (a restitution under 5 %, the dry e_pw is 0.36)
+REBOUND_MIN_FRACTION = 0.05
+
+
+def rebounds(vn_in: np.ndarray, vn_out: np.ndarray) -> np.ndarray:
+    """Whether each leader rebounds (see REBOUND_MIN_FRACTION)."""
+    return np.asarray(vn_out, dtype=float) > REBOUND_MIN_FRACTION * np.abs(np.asarray(vn_in, dtype=float))
 
 
 # ---------------------------------------------------------------- snapshots and neighbour search
@@ -153,11 +165,13 @@ def find_followers(
 # ---------------------------------------------------------------- Eq. 23-26
 
 
-def release_time(vn_out: np.ndarray, height: float) -> np.ndarray:
-    """t_r = h / v_iz': time for i's rebound to leave the wall region of height h (inf if v_iz' <= 0)."""
+def release_time(vn_out: np.ndarray, height: float, rebound: np.ndarray | None = None) -> np.ndarray:
+    """t_r = h / v_iz': time for i's rebound to leave the wall region of height h (Eq. 24-25); NaN for a
+    leader that does not rebound (no release time, never an arbitrarily large one)."""
     vn_out = np.asarray(vn_out, dtype=float)
-    with np.errstate(divide="ignore"):
-        return np.where(vn_out > 0, height / vn_out, np.inf)
+    ok = vn_out > 0 if rebound is None else np.asarray(rebound, dtype=bool) & (vn_out > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(ok, height / vn_out, np.nan)
 
 
 def closed_gap(closing_speed: np.ndarray, t_r: np.ndarray) -> np.ndarray:
@@ -209,7 +223,7 @@ def first_contact_normal(x_i: np.ndarray, v_i: np.ndarray, x_j: np.ndarray, v_j:
 
 
 PAIR_COLUMNS = (
-    "partner_id", "snapshot_lag_s", "L_m", "Ly_m", "Lz_m", "tr_s", "Lpr_m", "Lpe_m", "Lp_m", "clustered",
+    "partner_id", "snapshot_lag_s", "L_m", "Ly_m", "Lz_m", "tr_s", "rebound", "Lpr_m", "Lpe_m", "Lp_m", "clustered",
     "lambda_n", "lambda_t", "lambda_e", "lambda", "lambda_n_raw", "lambda_t_raw", "lambda_e_raw",
     "sliding", "dangle_deg", "j_speed_in", "j_speed_out", "j_angle_in_deg", "j_angle_out_deg",
 )
@@ -254,10 +268,14 @@ def analyse_pairs(
         vjt / np.where(vjt_norm > 0, vjt_norm, 1.0)[:, None],
     )
     vn_out = normal_component(v_i, n)
-    c_z = -normal_component(v_j, n) + vn_out
+    vn_in = -normal_component(leaders.v_in[has], n)
+    rebound = rebounds(vn_in, vn_out)
+    c_z = -normal_component(v_j, n) + np.where(rebound, vn_out, 0.0)
     c_y = np.einsum("ij,ij->i", v_j - v_i, e_y)
-    t_r = release_time(vn_out, params.height)
-    l_pr = critical_distance_release(c_y, c_z, t_r, params.d)
+    t_r = release_time(vn_out, params.height, rebound)
+    # a leader that does not rebound holds its place for its contact: j closes the gap during that stay
+    stay = leaders.stay[has] if leaders.stay is not None else np.zeros(has.size)
+    l_pr = critical_distance_release(c_y, c_z, np.where(rebound, t_r, stay), params.d)
     l_pe = np.nan_to_num(contact_travel(leaders.te[has], v_j, towards_i))
     l_p = critical_distance(l_pr, l_pe)
     clustered = L < l_p
@@ -272,7 +290,8 @@ def analyse_pairs(
     angle_out = _approach_angle(col.v_j, n)
     values = {
         "partner_id": snap["id"].to_numpy()[r], "snapshot_lag_s": lag[has], "L_m": L, "Ly_m": Ly,
-        "Lz_m": -normal_component(sep, n), "tr_s": t_r, "Lpr_m": l_pr, "Lpe_m": l_pe, "Lp_m": l_p,
+        "Lz_m": -normal_component(sep, n), "tr_s": t_r, "rebound": rebound, "Lpr_m": l_pr, "Lpe_m": l_pe,
+        "Lp_m": l_p,
         "clustered": clustered, "lambda_n": np.where(clustered, decay.n, 1.0),
         "lambda_t": np.where(clustered, decay.t, 1.0), "lambda_e": np.where(clustered, decay.e, 1.0),
         "lambda": np.where(clustered, decay.total, 1.0), "lambda_n_raw": decay.raw_n,
@@ -289,7 +308,8 @@ def analyse_pairs(
 def _pair_frame(cols: dict[str, np.ndarray]) -> pd.DataFrame:
     absent = np.isnan(cols["L_m"])
     frame = pd.DataFrame({k: v for k, v in cols.items() if k not in ("clustered", "sliding", "partner_id")})
-    for name in ("clustered", "sliding"):
+    frame = frame.drop(columns=["rebound"])
+    for name in ("clustered", "sliding", "rebound"):
         frame[name] = pd.arrays.BooleanArray(np.nan_to_num(cols[name]).astype(bool), absent.copy())
     frame["partner_id"] = pd.arrays.IntegerArray(np.nan_to_num(cols["partner_id"]).astype(np.int64), absent.copy())
     return frame[list(PAIR_COLUMNS)]

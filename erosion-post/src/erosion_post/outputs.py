@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from erosion_post.errors import InputError
+
 Writer = Callable[[Path], None]
 
 
@@ -37,9 +39,13 @@ class OutputBatch:
         return list(self.writers)
 
     def commit(self) -> list[Path]:
-        """Write all temporaries, then move them into place; on any failure remove them all."""
+        """Write all temporaries, then move them into place; on any failure remove them all. The files get the
+        mode the umask gives a new file (mkstemp's own 0600 is not kept)."""
+        for target in self.writers:
+            _check_target(target)
         temps: list[tuple[Path, Path]] = []
         created_dirs: list[Path] = []
+        mode = 0o666 & ~_umask()
         try:
             for target, writer in self.writers.items():
                 created_dirs.extend(_make_parents(target.parent))
@@ -48,15 +54,38 @@ class OutputBatch:
                 tmp = Path(name)
                 temps.append((tmp, target))
                 writer(tmp)
-        except BaseException:
+                os.chmod(tmp, mode)
+        except BaseException as exc:
             for tmp, _ in temps:
                 tmp.unlink(missing_ok=True)
             for directory in reversed(created_dirs):
                 _remove_if_empty(directory)
+            if isinstance(exc, OSError):
+                where = temps[-1][1] if temps else next(iter(self.writers), "output")
+                raise InputError(f"{where}: cannot write ({exc.strerror or exc})") from None
             raise
         for tmp, target in temps:
             os.replace(tmp, target)
         return [target for _, target in temps]
+
+
+def _umask() -> int:
+    current = os.umask(0)
+    os.umask(current)
+    return current
+
+
+def _check_target(target: Path) -> None:
+    """An output's path is usable: no file where a folder or the output goes, the nearest folder writable."""
+    if target.is_dir():
+        raise InputError(f"{target}: is a directory, where an output file goes")
+    probe = target.parent
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise InputError(f"{probe}: exists and is not a directory (needed for {target})")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"{probe}: not writable (needed for {target})")
 
 
 def _make_parents(directory: Path) -> list[Path]:

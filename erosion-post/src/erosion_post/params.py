@@ -13,6 +13,10 @@ CONTACT_FORCES = ("pressure", "hooke")
 REBOUNDS = ("recorded", "polynomial")
 NORMAL_SOURCES = ("table", "axis")
 DEFAULT_CONCENTRATION = 50.0  # kg/m3, the paper's experiment (section 3.2)
+#: radial bins of a profile at most (the paper's 5.5 mm sample in 0.25 mm bins has 22); more cannot hold impacts
+MAX_BINS = 10_000
+#: the longest sample (m): a reducing wall of a pipe fitting is centimetres wide
+MAX_SAMPLE_LENGTH = 1.0
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,12 @@ class AnalysisParams:
             raise InputError(f"parameter snapshot_tolerance={self.snapshot_tolerance!r} is out of range; allowed: >= 0")
         if self.sample_length < self.bin_width:
             raise InputError(f"parameter sample_length={self.sample_length!r} must be >= bin_width={self.bin_width!r}")
+        if self.sample_length > MAX_SAMPLE_LENGTH:
+            raise InputError(f"parameter sample_length={self.sample_length!r} m is longer than any reducing wall; "
+                             f"allowed: <= {MAX_SAMPLE_LENGTH:g} m")
+        if self.sample_length / self.bin_width > MAX_BINS:
+            raise InputError(f"parameters sample_length / bin_width = {self.sample_length / self.bin_width:.3g} bins; "
+                             f"allowed: <= {MAX_BINS} (a bin narrower than that holds no impact)")
         choices = {
             "contact_force": (self.contact_force, CONTACT_FORCES), "rebound": (self.rebound, REBOUNDS),
             "collision_normal": (self.collision_normal, NORMAL_MODES),

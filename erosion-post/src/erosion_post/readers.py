@@ -1,6 +1,6 @@
 """Schema-checked readers for the event tables (impacts, collisions, snapshots) and run.json.
 
-The contract is ``shared/docs/event-tables.md``: CSV with one header line, SI units, one row per
+The contract is ``docs/event-tables.md`` of the repository: CSV with one header line, SI units, one row per
 event; extra columns are allowed. Every defect is reported as one :class:`InputError` line naming
 the file, the line (the header is line 1) and the column.
 """
@@ -20,15 +20,26 @@ from erosion_post.errors import InputError
 LAYERS = ("I", "J", "F")
 
 
+#: the largest speed (m/s) an event table may hold: far above any liquid-driven particle (the paper's jets are
+#: < 10 m/s), far below the 1e300 of a corrupted value
+MAX_SPEED = 1.0e3
+
+
 @dataclass(frozen=True)
 class TableSchema:
-    """Required columns of one event table, by kind."""
+    """Required columns of one event table, by kind, and the checks of their values."""
 
     name: str
     floats: tuple[str, ...]
     ints: tuple[str, ...] = ()
     layers: tuple[str, ...] = ()
     strings: tuple[str, ...] = ()
+    times: tuple[str, ...] = ()                  # >= 0 s
+    speeds: tuple[str, ...] = ()                 # velocity components, |v| <= MAX_SPEED
+    interval: tuple[str, str] | None = None      # (start, end): end >= start
+    key: tuple[str, ...] = ()                    # one row per key: a repeated key is the same event twice
+    #: the events of one group (e.g. a particle and a wall) cannot overlap in time (needs ``interval``)
+    disjoint: tuple[str, ...] = ()
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -39,6 +50,11 @@ def _xyz(prefix: str, suffix: str = "") -> tuple[str, ...]:
     return tuple(f"{prefix}{axis}{suffix}" for axis in "xyz")
 
 
+#: the contact-phase columns of impacts.csv (docs/event-tables.md): the state at the end of the first normal
+#: bounce, the position at the end, the liquid's impulse until the bounce end and over the contact, the slide path
+CONTACT_PHASE_COLUMNS = (("t_b",) + _xyz("v", "_b") + _xyz("w", "_b") + ("x_off", "y_off", "z_off")
+                         + tuple(f"J{a}_b" for a in "xyz") + tuple(f"J{a}" for a in "xyz") + ("path", "complete"))
+
 IMPACTS = TableSchema(
     name="impacts",
     ints=("id", "tri"),
@@ -46,7 +62,9 @@ IMPACTS = TableSchema(
     strings=("wall",),
     floats=("t_on", "t_off", "x", "y", "z")
     + _xyz("v", "_in") + _xyz("v", "_out") + _xyz("w", "_in") + _xyz("w", "_out")
-    + ("nx", "ny", "nz"),
+    + ("nx", "ny", "nz") + CONTACT_PHASE_COLUMNS,
+    times=("t_on", "t_off", "t_b"), speeds=_xyz("v", "_in") + _xyz("v", "_out") + _xyz("v", "_b"),
+    interval=("t_on", "t_off"), key=("id", "wall", "t_on"), disjoint=("id", "wall"),
 )
 
 COLLISIONS = TableSchema(
@@ -56,6 +74,8 @@ COLLISIONS = TableSchema(
     floats=("t_on", "t_off", "xi", "yi", "zi", "xj", "yj", "zj")
     + tuple(f"{q}{a}{p}_{s}" for q in ("v", "w") for s in ("in", "out") for p in ("i", "j") for a in "xyz")
     + ("nx", "ny", "nz"),
+    times=("t_on", "t_off"), interval=("t_on", "t_off"), key=("id_i", "id_j", "t_on"),
+    speeds=tuple(f"v{a}{p}_{s}" for s in ("in", "out") for p in ("i", "j") for a in "xyz"),
 )
 
 SNAPSHOTS = TableSchema(
@@ -63,9 +83,10 @@ SNAPSHOTS = TableSchema(
     ints=("id",),
     layers=("layer",),
     floats=("t", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz"),
+    times=("t",), speeds=("vx", "vy", "vz"), key=("id", "t"),
 )
 
-MEASURED_PROFILE = TableSchema(name="measured profile", floats=("L_mm", "depth_um"))
+MEASURED_PROFILE = TableSchema(name="measured profile", floats=("L_mm", "depth_um"), key=("L_mm",))
 
 _FIELDS_MSG = re.compile(r"Expected (\d+) fields in line (\d+), saw (\d+)")
 
@@ -107,7 +128,60 @@ def read_table(path: Path | str, schema: TableSchema, *, require_final_newline: 
             raise InputError(
                 f"{path}: line {row + 2}, column '{col}': unknown layer {frame[col].iloc[row]!r}; allowed: I, J, F"
             )
+    _check_values(path, frame, schema)
     return frame
+
+
+def _first(mask: np.ndarray) -> int | None:
+    hits = np.flatnonzero(mask)
+    return int(hits[0]) if hits.size else None
+
+
+def _check_values(path: Path, frame: pd.DataFrame, schema: TableSchema) -> None:
+    """Finite numbers, times >= 0, an end not before its start, speeds below MAX_SPEED, one row per event."""
+    for col in schema.floats:
+        row = _first(~np.isfinite(frame[col].to_numpy()))
+        if row is not None:
+            raise InputError(f"{path}: line {row + 2}, column '{col}': {frame[col].iloc[row]} is not a finite number")
+    for col in schema.times:
+        row = _first(frame[col].to_numpy() < 0)
+        if row is not None:
+            raise InputError(f"{path}: line {row + 2}, column '{col}': negative time {frame[col].iloc[row]:g} s; "
+                             "allowed: >= 0")
+    for col in schema.speeds:
+        row = _first(np.abs(frame[col].to_numpy()) > MAX_SPEED)
+        if row is not None:
+            raise InputError(f"{path}: line {row + 2}, column '{col}': {frame[col].iloc[row]:g} m/s is not a "
+                             f"physical velocity; allowed: |v| <= {MAX_SPEED:g} m/s")
+    if schema.interval is not None:
+        start, end = schema.interval
+        row = _first(frame[end].to_numpy() < frame[start].to_numpy())
+        if row is not None:
+            raise InputError(f"{path}: line {row + 2}: '{end}' {frame[end].iloc[row]:g} s is before '{start}' "
+                             f"{frame[start].iloc[row]:g} s")
+    if schema.key:
+        dup = frame.duplicated(list(schema.key), keep=False).to_numpy()
+        if dup.any():
+            rows = np.flatnonzero(dup)
+            first = frame.iloc[rows[0]]
+            same = [int(r) + 2 for r in rows if (frame.iloc[r][list(schema.key)] == first[list(schema.key)]).all()]
+            what = ", ".join(f"{k} {first[k]}" for k in schema.key)
+            raise InputError(f"{path}: lines {same[0]} and {same[1]}: the same {schema.name} row twice ({what})")
+    if schema.disjoint and schema.interval is not None and len(frame) > 1:
+        start, end = schema.interval
+        order = frame.sort_values([*schema.disjoint, start], kind="stable")
+        same_group = np.ones(len(order) - 1, dtype=bool)
+        for col in schema.disjoint:
+            values = order[col].to_numpy()
+            same_group &= values[1:] == values[:-1]
+        overlap = same_group & (order[start].to_numpy()[1:] < order[end].to_numpy()[:-1])
+        k = _first(overlap)
+        if k is not None:
+            a, b = order.iloc[k], order.iloc[k + 1]
+            who = ", ".join(f"{c} {a[c]}" for c in schema.disjoint)
+            raise InputError(f"{path}: lines {order.index[k] + 2} and {order.index[k + 1] + 2}: overlapping contacts "
+                             f"of {who} ({start} {b[start]:g} s before the {end} {a[end]:g} s of the contact from "
+                             f"{a[start]:g} s)")
 
 
 def read_optional_table(path: Path | str, schema: TableSchema) -> tuple[pd.DataFrame | None, str | None]:
@@ -143,8 +217,12 @@ def _check_header(path: Path, data: bytes, schema: TableSchema) -> list[str]:
     header = [name.strip() for name in first.split(",")]
     missing = [c for c in schema.columns if c not in header]
     if missing:
-        listed = ", ".join(f"'{c}'" for c in missing)
-        raise InputError(f"{path}: line 1: missing column(s) {listed} in the {schema.name} header")
+        listed = ", ".join(f"'{c}'" for c in missing[:6]) + (f" and {len(missing) - 6} more" if len(missing) > 6 else "")
+        hint = ""
+        if schema is IMPACTS and set(missing) <= set(CONTACT_PHASE_COLUMNS):
+            hint = (" (a table recorded before the contact phases were: run the member's coupled step again, e.g. "
+                    "delete DEM/post/impacts.csv and rerun contraction member)")
+        raise InputError(f"{path}: line 1: missing column(s) {listed} in the {schema.name} header{hint}")
     dupes = sorted({c for c in header if header.count(c) > 1})
     if dupes:
         raise InputError(f"{path}: line 1: duplicate column(s) {', '.join(dupes)}")

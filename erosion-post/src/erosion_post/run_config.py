@@ -33,7 +33,7 @@ class Geometry:
 class Fluid:
     name: str
     rho: float
-    mu: float
+    mu: float | None        # dynamic viscosity (Pa s); None for a non-Newtonian (powerLaw) fluid
     model: str
 
 
@@ -89,6 +89,7 @@ class RunConfig:
     concentration: float | None = None
     snapshots: Snapshots = field(default_factory=Snapshots)
     versions: dict[str, Any] = field(default_factory=dict)
+    gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)   # dem.gravity, m/s2 (absent: none)
 
     @property
     def snapshot_interval(self) -> float | None:
@@ -159,6 +160,16 @@ class _Reader:
         return value
 
 
+def _gravity(r: "_Reader") -> tuple[float, float, float]:
+    g = r.raw("dem.gravity", required=False)
+    if g is None:
+        return (0.0, 0.0, 0.0)
+    if (not isinstance(g, list) or len(g) != 3
+            or not all(isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in g)):
+        raise InputError(f"{r.path}: key 'dem.gravity' must be a list of three finite numbers, got {g!r}")
+    return (float(g[0]), float(g[1]), float(g[2]))
+
+
 def read_run_config(path: Path | str) -> RunConfig:
     """Read and validate run.json (see the run-directory contract in the README)."""
     path = Path(path)
@@ -209,7 +220,9 @@ def read_run_config(path: Path | str) -> RunConfig:
         member=r.text("member"),
         geometry=geometry,
         fluid=Fluid(
-            name=r.text("fluid.name"), rho=r.number("fluid.rho", **pos), mu=r.number("fluid.mu", **pos),
+            name=r.text("fluid.name"), rho=r.number("fluid.rho", **pos),
+            # a powerLaw fluid has no single viscosity (run.json's fluid.mu is null, K and n describe it)
+            mu=r.number("fluid.mu", required=r.raw("fluid.model", required=False) != "powerLaw", **pos),
             model=r.text("fluid.model"),
         ),
         inlet_velocity=r.number("inlet_velocity", **pos),
@@ -220,6 +233,7 @@ def read_run_config(path: Path | str) -> RunConfig:
         cfd_dt=r.number("cfd.dt", **pos),
         release=release,
         concentration=r.number("feed.concentration", required=False, **pos),
+        gravity=_gravity(r),
         snapshots=snapshots,
         versions=versions,
     )

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+import warnings
+
 import meshio
 import numpy as np
 
@@ -46,7 +48,11 @@ def triangle_areas(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
 def read_wall_mesh(path: str) -> tuple[np.ndarray, np.ndarray]:
     """Points and triangles of a wall STL (metres)."""
     try:
-        mesh = meshio.read(path)
+        # meshio tests whether an STL is binary by reading its triangle count from the header as a 32-bit
+        # integer: for an ASCII file that product overflows (harmlessly) with a RuntimeWarning; keep it quiet
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="overflow encountered", category=RuntimeWarning)
+            mesh = meshio.read(path)
     except Exception as exc:  # meshio raises many types for a bad file
         raise InputError(f"{path}: cannot read STL ({type(exc).__name__}: {exc})") from None
     tris = [block.data for block in mesh.cells if block.type == "triangle"]
