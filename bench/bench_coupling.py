@@ -23,62 +23,25 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-import resource
 import shutil
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
-
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from contraction.caseconfig import load_case  # noqa: E402
 from contraction.coupled import prepare_coupled, run_coupled  # noqa: E402
-from contraction.dem import Particle, render_dem  # noqa: E402
+from contraction.dem import render_dem  # noqa: E402
 from contraction.flowcase import prepare_flow, solve_flow  # noqa: E402
 from contraction.foamrun import foam_env, run_foam  # noqa: E402
-from contraction.inlet_profile import laminar_newtonian  # noqa: E402
+
+from benchlib import lattice_particles, pressure_iterations, rotated, timed  # noqa: E402
 
 
 VARIANTS = ("pimpleFoam", "coupled-120", "coupled-120-oneWay", "coupled-120-timeDerivative", "coupled-10k")
-
-
-def lattice_particles(n: int, D1: float, d: float, z0: float, U: float) -> list[Particle]:
-    """n particles on a square lattice (spacing 1.6 d) in cross-sections of the upstream pipe from z0 on."""
-    a = 1.6 * d
-    R = D1 / 2 - d
-    ring = [(x, y) for x in np.arange(-R, R, a) for y in np.arange(-R, R, a) if math.hypot(x, y) < R]
-    out: list[Particle] = []
-    z = z0
-    while len(out) < n:
-        for x, y in ring:
-            if len(out) == n:
-                break
-            u = float(laminar_newtonian(np.array([math.hypot(x, y)]), D1 / 2, U)[0])
-            out.append(Particle(len(out) + 1, "I", (float(x), float(y), float(z)), (0.0, 0.0, u)))
-        z += a
-    return out
-
-
-def pressure_iterations(cfd: Path) -> int:
-    """Linear-solver iterations for p over the run (from the solver's log)."""
-    log = next(cfd.glob("log.*Foam"))
-    return sum(int(line.rsplit("No Iterations", 1)[1]) for line in log.read_text().splitlines()
-               if "Solving for p," in line)
-
-
-def timed(fn) -> tuple[float, float]:
-    """Wall time and CPU time (user + system of the child processes) of fn()."""
-    t0 = time.perf_counter()
-    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    fn()
-    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return time.perf_counter() - t0, (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
 
 
 def main() -> int:
@@ -176,8 +139,7 @@ def main() -> int:
     # the repeats interleave the variants, each repeat in an order rotated by one, so that a slow spell of the
     # machine lands neither on one variant nor on one position
     for repeat in range(args.repeats):
-        k = repeat % len(variants)
-        for name, setup, run in variants[k:] + variants[:k]:
+        for name, setup, run in rotated(variants, repeat):
             r = member(name)
             if setup is not None:
                 setup(r)

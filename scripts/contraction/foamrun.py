@@ -49,6 +49,13 @@ def mpirun_prefix(np: int) -> list[str]:
     return cmd
 
 
+def solver_iterations(log: Path, field: str) -> int:
+    """Linear-solver iterations of ``field`` (p, Ux, ...) summed over a run, from an OpenFOAM solver's log
+    (its 'Solving for <field>, ... No Iterations <n>' lines)."""
+    pattern = re.compile(rf"Solving for {re.escape(field)}, .*No Iterations (\d+)")
+    return sum(int(m.group(1)) for m in pattern.finditer(Path(log).read_text(errors="replace")))
+
+
 def time_dirs(case_dir: Path) -> list[Path]:
     """Time directories of an OpenFOAM case, sorted by time (0 included)."""
     out = []

@@ -18,7 +18,7 @@ import pytest
 import tomli_w
 
 from contraction.caseconfig import apply_overrides
-from contraction.foamrun import run_foam
+from contraction.foamrun import run_foam, solver_iterations
 from tests.conftest import DEFAULT_CASE
 
 pytestmark = pytest.mark.openfoam
@@ -95,6 +95,20 @@ def test_two_mpi_ranks_give_the_same_impacts(serial, tmp_path):
     # contacts amplify that over the run to a few 1e-8 (the spin and normal of a grazing contact at 0.018 s),
     # deterministically; a real parallel defect moves values by orders more
     _same_table(serial, run, rtol=1e-7)
+
+
+@pytest.mark.mpi
+def test_two_way_member_takes_the_serial_pressure_iterations_on_two_ranks(serial, tmp_path):
+    # 50 two-way CFD steps from the serial member's steady flow, on 1 and 2 ranks: the pressure solver's settings
+    # (foam-templates/coupledContraction) must not make the parallel solve converge worse
+    iterations = {}
+    for np_ in (1, 2):
+        run = _member(tmp_path / f"np{np_}", ["coupling.mode=twoWay", "dem.end_time=0.002"], flow_from=serial)
+        _run(run, "--np", str(np_), "--until", "coupled")
+        assert (run / "CFD/processor1").is_dir() == (np_ == 2)
+        iterations[np_] = solver_iterations(run / "CFD/log.couplingFoam", "p")
+    assert iterations[1] >= 100          # 50 steps x 2 pressure correctors, at least one iteration each
+    assert abs(iterations[2] - iterations[1]) <= 0.10 * iterations[1], iterations
 
 
 def test_face_plane_and_tetrahedral_cell_search_give_the_same_impacts(serial, tmp_path):

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 
+from contraction.foamrun import solver_iterations
 from tests.conftest import require, run_contraction
 
 pytestmark = pytest.mark.openfoam
@@ -68,6 +69,16 @@ def test_two_mpi_ranks_match_serial(serial, parallel):
     for key in ("inlet_flux_m3s", "outlet_flux_m3s", "pressure_drop_Pa"):
         assert parallel[key] == pytest.approx(serial[key], rel=1e-6), key
     assert (Path(parallel["run_dir"]) / "flow" / "processor1").is_dir()
+
+
+def test_two_mpi_ranks_take_the_serial_pressure_iterations(serial, parallel):
+    # the pressure solver's settings must not make the parallel solve converge worse (foam-templates/steadyFlow:
+    # the GAMG preconditioner's coarsest level is not solved directly, which on 2 ranks took 6x as long)
+    logs = {run["np"]: Path(run["run_dir"]) / "flow" / "log.simpleFoam" for run in (serial, parallel)}
+    p = {np_: solver_iterations(log, "p") for np_, log in logs.items()}
+    assert p[1] > 0
+    assert abs(p[2] - p[1]) <= 0.10 * p[1], p
+    assert parallel["iterations"] == pytest.approx(serial["iterations"], rel=0.10)
 
 
 def test_run_directory_layout(serial):
