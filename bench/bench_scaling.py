@@ -114,8 +114,10 @@ def set_entry(case_dir: Path, dict_file: str, entry: str, value: str) -> None:
 
 
 def use_legacy_pressure_solver(case_dir: Path) -> None:
-    """The pressure solver the templates had before: the GAMG preconditioner's coarsest level solved directly."""
+    """The pressure solver the templates had before: the GAMG preconditioner's coarsest level of 200 cells per
+    rank solved directly."""
     set_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/directSolveCoarsest", "true")
+    set_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/nCellsInCoarsestLevel", "200")
 
 
 def steady_case(base: Path, run_dir: Path, iterations: int) -> Path:

@@ -31,7 +31,7 @@ import numpy as np
 from .caseconfig import Case
 from .dem import find_dem_driver, liggghts_error, render_dem, run_steps, template_values as dem_template_values
 from .flowcase import atomic_write_json
-from .foamrun import FoamError, foam_env, mpirun_prefix, run_foam, time_dirs
+from .foamrun import FoamError, foam_env, mpirun_prefix, pressure_coarsest_cells, run_foam, time_dirs
 from .render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
 
 FIELDS = ("U", "p", "nut", "k", "omega", "epsilon")
@@ -56,7 +56,7 @@ def coupled_values(case: Case) -> dict[str, object]:
         "end_time": steps * cfd_dt, "cfd_dt": cfd_dt,
         "write_every": max(1, num.write_every // num.coupling_every),
         "keep_writes": case.coupling.keep_writes,
-        "np": case.np, "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
+        "np": case.np, "p_coarsest_cells": pressure_coarsest_cells(case.np), "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
         "void_fraction_model": case.coupling.void_fraction, "ddt_alpha": case.coupling.ddt_alpha,
         "vf_deposit": case.coupling.deposit,
         "vf_bandwidth": case.coupling.averaging_width * spec.particles.d,

@@ -25,7 +25,7 @@ from typing import Any
 
 from .caseconfig import Case
 from .flow_analysis import flow_summary
-from .foamrun import FoamError, run_foam, time_dirs
+from .foamrun import FoamError, pressure_coarsest_cells, run_foam, time_dirs
 from .inlet_profile import write_inlet_profile
 from .mesh import WALLS, build_contraction
 from .render import FOAM_TEMPLATES, render_tree
@@ -78,6 +78,7 @@ def flow_template_values(case: Case) -> dict[str, object]:
         "length": g.length,
         "axis_points": 400,
         "np": case.np,
+        "p_coarsest_cells": pressure_coarsest_cells(case.np),
         "transport_model": "powerLaw" if f.model == "powerLaw" else "Newtonian",
         "nu": nu, "k": k, "n": n, "nu_min": nu_min, "nu_max": nu_max,
         "simulation_type": "RAS" if ras else "laminar",

@@ -49,6 +49,20 @@ def mpirun_prefix(np: int) -> list[str]:
     return cmd
 
 
+#: cells of the pressure solver's coarsest GAMG level, summed over the ranks. GAMG agglomerates each rank's
+#: cells on their own, so a per-rank nCellsInCoarsestLevel gives np times the coarse cells on np ranks and another
+#: convergence; dividing this total by np gives serial and parallel runs one hierarchy. Measured on the test mesh
+#: (40,900 cells, 50 pimpleFoam steps): 10 / 50 / 200 / 400 / 800 / 1,600 coarse cells take 2,306 / 1,869 /
+#: 1,468 / 1,177 / 990 / 856 PCG iterations in 14.6 / 12.0 / 9.8 / 8.9 / 8.9 / 10.6 s serial, and 400 cells as
+#: 2 x 200 take 1,174 iterations in 4.9 s on 2 ranks
+PRESSURE_COARSEST_CELLS = 400
+
+
+def pressure_coarsest_cells(np: int) -> int:
+    """nCellsInCoarsestLevel of the pressure solver on ``np`` ranks (see PRESSURE_COARSEST_CELLS)."""
+    return max(10, round(PRESSURE_COARSEST_CELLS / max(1, np)))
+
+
 def solver_iterations(log: Path, field: str) -> int:
     """Linear-solver iterations of ``field`` (p, Ux, ...) summed over a run, from an OpenFOAM solver's log
     (its 'Solving for <field>, ... No Iterations <n>' lines)."""

@@ -33,7 +33,9 @@ def _member(tmp: Path, extra: list[str] | None = None, flow_from: Path | None = 
     raw = apply_overrides(tomllib.loads(DEFAULT_CASE.read_text()), SHORT + (extra or []))
     (run / "member.toml").write_text(tomli_w.dumps(raw))
     if flow_from is not None:
+        # what the mesh and flow steps wrote (member.STEP_OUTPUTS): the flow and the DEM wall meshes
         shutil.copytree(flow_from / "flow", run / "flow")
+        shutil.copytree(flow_from / "DEM" / "meshes", run / "DEM" / "meshes")
         shutil.copy2(flow_from / "run.json", run / "run.json")
         (run / ".done").mkdir()
         for step in ("mesh", "flow"):
