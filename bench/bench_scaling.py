@@ -14,7 +14,7 @@ pair runs once per repeat, the pairs interleaved and rotated from repeat to repe
 speed-up t(1) / t(N), the parallel efficiency, the pressure (and velocity) solver iterations per rank count, and the
 legacy solver's wall time over the shipped one.
 
-    .venv/bin/python bench/bench_scaling.py [--preset medium] [--ranks 1,2] [--steps 25] [--iterations 40]
+    .venv/bin/python bench/bench_scaling.py [--preset medium] [--ranks 1,2] [--steps 20] [--iterations 30]
         [--repeats 3] [--variants steadyFlow,pimpleFoam,...] [--legacy] [--out runs/bench-scaling]
     (make bench runs it after bench_coupling.py)
 
@@ -40,8 +40,9 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from contraction.caseconfig import Case, load_case  # noqa: E402
 from contraction.coupled import prepare_coupled, run_coupled  # noqa: E402
 from contraction.dem import render_dem  # noqa: E402
-from contraction.flowcase import prepare_flow, solve_flow  # noqa: E402
+from contraction.flowcase import flow_template_values, prepare_flow, solve_flow  # noqa: E402
 from contraction.foamrun import foam_env, mpirun_prefix, run_foam, solver_iterations  # noqa: E402
+from contraction.render import FOAM_TEMPLATES, render_tree  # noqa: E402
 
 from benchlib import lattice_particles, median, rotated, timed  # noqa: E402
 
@@ -68,8 +69,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--preset", default="medium", choices=["coarse", "medium", "fine"])
     ap.add_argument("--ranks", default="1,2", help="comma-separated rank counts (default 1,2; the first is the "
                                                   "reference of the speed-ups)")
-    ap.add_argument("--steps", type=int, default=25, help="CFD steps of the transient runs (default 25)")
-    ap.add_argument("--iterations", type=int, default=40, help="SIMPLE iterations of steadyFlow (default 40)")
+    ap.add_argument("--steps", type=int, default=20, help="CFD steps of the transient runs (default 20)")
+    ap.add_argument("--iterations", type=int, default=30, help="SIMPLE iterations of steadyFlow (default 30)")
     ap.add_argument("--base-iterations", type=int, default=150,
                     help="SIMPLE iterations of the base flow the transient runs start from (default 150)")
     ap.add_argument("--particles", type=int, default=10_000, help="particles of coupled-10k and dem-10k")
@@ -120,12 +121,14 @@ def use_legacy_pressure_solver(case_dir: Path) -> None:
     set_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/nCellsInCoarsestLevel", "200")
 
 
-def steady_case(base: Path, run_dir: Path, iterations: int) -> Path:
-    """A copy of the base flow's case at its initial fields, set to run ``iterations`` SIMPLE iterations."""
+def steady_case(case: Case, base: Path, run_dir: Path, iterations: int) -> Path:
+    """The base flow's mesh and initial fields with system/ rendered for ``case`` (its rank count), set to run
+    ``iterations`` SIMPLE iterations."""
     flow = run_dir / "flow"
     flow.mkdir(parents=True)
-    for entry in ("constant", "system", "0"):
+    for entry in ("constant", "0"):
         shutil.copytree(base / "flow" / entry, flow / entry)
+    render_tree([FOAM_TEMPLATES / "steadyFlow" / "system"], flow / "system", flow_template_values(case))
     set_entry(flow, "system/controlDict", "endTime", str(iterations))
     set_entry(flow, "system/controlDict", "writeInterval", str(iterations))
     return flow
@@ -163,7 +166,7 @@ def main(argv: list[str] | None = None) -> int:
     def prepare(run: Run, run_dir: Path) -> Callable[[], object]:
         """Set the run up (untimed) and return what is timed."""
         if run.variant == "steadyFlow":
-            flow = steady_case(base, run_dir, args.iterations)
+            flow = steady_case(cases[run.ranks], base, run_dir, args.iterations)
             if run.legacy:
                 use_legacy_pressure_solver(flow)
             if run.ranks > 1:
