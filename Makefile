@@ -33,7 +33,7 @@ PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000
 PAPER_J    ?= 2
 
 # Every variable that reaches a shell is checked before any command runs: letters, digits and . , _ - + = / : @ %
-# only, one word each, except the lists SET, PYTEST_ARGS, BENCH_ARGS (words separated by spaces) and K (a pytest
+# only, one word each, except the lists SET, PYTEST_ARGS, BENCH_ARGS, SCALING_ARGS (words separated by spaces) and K (a pytest
 # -k expression: also spaces and parentheses, passed in single quotes). A ';', '$', quote or the like stops make
 # with one line, so that e.g. VELOCITIES="1.5;2.5" can never run a command.
 _SAFE := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z \
@@ -42,7 +42,7 @@ _drop = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(w
 _left = $(strip $(call _drop,$(1),$(_SAFE)))
 WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER \
              DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO
-LIST_VARS := SET PYTEST_ARGS BENCH_ARGS
+LIST_VARS := SET PYTEST_ARGS BENCH_ARGS SCALING_ARGS
 $(foreach v,$(WORD_VARS),$(if $(or $(call _left,$($(v))),$(word 2,$($(v)))),$(error make: $(v)='$($(v))': \
   allowed: one word of letters, digits and . , _ - + = / : @ %)))
 $(foreach v,$(LIST_VARS),$(if $(call _left,$($(v))),$(error make: $(v)='$($(v))': \
@@ -52,7 +52,7 @@ _rp := )
 $(if $(call _left,$(subst $(_lp),,$(subst $(_rp),,$(K)))),$(error make: K='$(K)': allowed: a pytest -k \
   expression of letters, digits, . , _ - + = / : @ %, spaces and parentheses))
 
-.PHONY: help setup test validate bench demo paper convergence sweep report slurm need-study flow mesh clean
+.PHONY: help setup test validate bench bench-scaling demo paper convergence sweep report slurm need-study flow mesh clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
@@ -66,7 +66,9 @@ help:
 	@echo "                           render the study and write (submit) its SLURM job array + dependent report job"
 	@echo "make test [K=expr]         all tests (or a pytest -k subset)"
 	@echo "make validate              slower validation runs (medium mesh)"
-	@echo "make bench [BENCH_ARGS=..] coupling benchmark (medium mesh, 50 CFD steps, 3 repeats; ~25 min): runs/bench-coupling/"
+	@echo "make bench [BENCH_ARGS=.. SCALING_ARGS=..]  the coupling benchmark (medium mesh, 50 CFD steps, 3 repeats, ~25 min:"
+	@echo "                           runs/bench-coupling/), then strong scaling on 1 and 2 ranks (make bench-scaling)"
+	@echo "make bench-scaling [SCALING_ARGS=--legacy]  strong scaling only (medium mesh; runs/bench-scaling/)"
 	@echo "make flow CASE=.. RUN=.. NP=.. SET='flow.inlet_velocity=3.5 ...'   one flow case"
 	@echo "make mesh CASE=.. RUN=..   mesh and wall STLs only"
 
@@ -81,6 +83,10 @@ validate: setup
 
 bench: setup
 	$(PY) bench/bench_coupling.py $(BENCH_ARGS)
+	$(PY) bench/bench_scaling.py $(SCALING_ARGS)
+
+bench-scaling: setup
+	$(PY) bench/bench_scaling.py $(SCALING_ARGS)
 
 SWEEP_ARGS = $(CASE) --study $(STUDY) --runs-dir $(RUNS) --velocities $(VELOCITIES) --fluids $(FLUIDS) \
 	--repeats $(REPEATS) --seed0 $(SEED0) --preset $(PRESET) --np $(NP) $(foreach s,$(SET),--set $(s))
