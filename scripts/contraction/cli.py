@@ -72,6 +72,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    try:
+        return _command(args)
+    except OSError as exc:
+        # a folder or file the command cannot create, read or write (permissions, an immutable or read-only
+        # folder, a full disk): one line naming it; the step that met it has written nothing it could not finish
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"contraction: error: {where}{exc.strerror or exc} (the command could not create, read or write it)",
+              file=sys.stderr)
+        return 1
+
+
+def _command(args) -> int:
     if args.command in STUDY_COMMANDS:
         return run_study_command(args)
     if args.command == "clean":

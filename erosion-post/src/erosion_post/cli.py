@@ -14,7 +14,7 @@ from erosion_post.erosion import MODEL_NAMES
 from erosion_post.erosion.base import WallMaterial
 from erosion_post.errors import InputError
 from erosion_post.interference import NORMAL_MODES
-from erosion_post.outputs import OutputBatch
+from erosion_post.outputs import OutputBatch, check_writable
 from erosion_post.params import CONTACT_FORCES, NORMAL_SOURCES, REBOUNDS, AnalysisParams
 from erosion_post.profiles import REPEATS_INTERVAL
 
@@ -118,6 +118,8 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     from erosion_post.profiles import aggregate_repeats
 
     params = _params(args)
+    check_writable([Path(r) / "analysis" / "summary.json" for r in args.run_dirs]
+                   + ([args.profiles / "repeats.json"] if args.profiles is not None else []))
     batch = OutputBatch()
     analyses = []
     for run_dir in tqdm(args.run_dirs, desc="analyze", unit="run", disable=args.quiet or len(args.run_dirs) < 2):
@@ -150,6 +152,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
 def cmd_compare(args: argparse.Namespace) -> int:
     from erosion_post.compare import compare_outputs
 
+    check_writable([args.out / "comparison.json"])
     batch = compare_outputs(args.run_dirs, args.out, measured=args.measured, measured_fluid=args.measured_fluid,
                             measured_velocity=args.measured_velocity, quiet=args.quiet)
     written = batch.commit()
@@ -161,6 +164,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_figures(args: argparse.Namespace) -> int:
     from erosion_post.figures import figure_batch
 
+    check_writable([args.out / "figure.png"])
     batch = figure_batch(args.run_dirs, args.out, measured=args.measured, quiet=args.quiet,
                          warn=lambda m: _warn(m, args.quiet))
     written = batch.commit()

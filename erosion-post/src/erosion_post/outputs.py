@@ -75,6 +75,13 @@ def _umask() -> int:
     return current
 
 
+def check_writable(targets: Iterable[Path]) -> None:
+    """Before any work: every output path is usable (see _check_target); raises InputError naming the first
+    that is not, so that a command fails in one line without having computed anything."""
+    for target in targets:
+        _check_target(Path(target))
+
+
 def _check_target(target: Path) -> None:
     """An output's path is usable: no file where a folder or the output goes, the nearest folder writable."""
     if target.is_dir():
