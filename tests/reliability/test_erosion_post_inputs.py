@@ -61,6 +61,19 @@ def test_runaway_parameters_are_refused_before_work(tmp_path, args, fragments):
     assert not (d / "analysis").exists()
 
 
+@pytest.mark.parametrize("what, content, fragments", [
+    ("run.json", b"\xff\xfe\x00binary", ("run.json: not a text file (run.json is UTF-8 JSON)",)),
+    ("run.json", b'{"geometry": ', ("run.json: line 1, column 14: invalid JSON",)),
+    ("DEM/post/impacts.csv", b"\xff\xfe\x00binary", ("impacts.csv", "missing column(s) 'id'")),
+])
+def test_unreadable_inputs(tmp_path, what, content, fragments):
+    d = _run_dir(tmp_path)
+    (d / what).write_bytes(content)
+    before = snapshot(tmp_path)
+    one_line_error(run(_post("analyze", d, "--quiet")), *fragments)
+    assert snapshot(tmp_path) == before and not (d / "analysis").exists()
+
+
 def test_analysis_path_taken_by_a_file(tmp_path):
     d = _run_dir(tmp_path)
     (d / "analysis").write_text("my file\n")

@@ -175,7 +175,10 @@ def read_run_config(path: Path | str) -> RunConfig:
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: file not found")
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a text file (run.json is UTF-8 JSON)") from None
     if not text.strip():
         raise InputError(f"{path}: empty file")
     try:
