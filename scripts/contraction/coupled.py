@@ -8,13 +8,13 @@ couplingFoam runs with the DEM folder as its working directory (``-case ../CFD``
 input's relative paths (meshes/, particles.data, post/) from there. OpenFOAM write times also write LIGGGHTS
 restart files (DEM/restart/liggghts.restart.<time>), the DEM's coupling arrays and per-atom forces at that
 moment, and flush the event tables; an interrupted run resumes from the last complete write and merges the
-tables. Known limitation: the resumed run reproduces the same events (ids, walls, triangles, onset and end
-steps) but not bitwise the same values: velocities differ by ~1e-4 of their scale after the resume point. Not
-round-off from a new atom order: the same run with another atom sort interval is bitwise identical, and a full
-set-up at every write (the resumed run's sequence) changes nothing, and the run is not that sensitive (every
-start position changed by 1e-14 relative moves the table by <= 2e-10 relative); so some state does not round-trip
-through the restart. Not the wall contact history either: in the tiny member the first wall contact comes long
-after the resume point and the values still differ. Not yet identified.
+tables. The resume restores the DEM's per-atom forces and torques of the write (LIGGGHTS' restart file does not
+hold them; `DEM/restart/liggghts.restart.<t>.forces`) and the coupling arrays (`forces.<t>`), so that the first
+step after it integrates exactly what the uninterrupted run integrated (the DEM state one write later is bitwise
+the same). Over a longer run it stays bitwise for most particles and within round-off for a few in the packed
+release layers (2e-13 m, 1.6e-9 of the velocities' scale on the test mesh): not yet bitwise there; the likely
+cause, not proven, is the neighbour list LIGGGHTS builds at the restart's set-up, which orders the contact-force
+sums unlike the uninterrupted run's list.
 """
 
 from __future__ import annotations

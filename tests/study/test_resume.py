@@ -86,19 +86,19 @@ def test_killed_member_resumes_to_the_same_impacts(tiny_study, tmp_path):
     assert len(ref) > 0 and len(ours) == len(ref)
     assert (ref["t_on"] > max(resumed)).any(), "no impact after the resume point: the comparison would be trivial"
     pd.testing.assert_frame_equal(ours[EXACT], ref[EXACT], check_dtype=False)
-    # The events are the same to the step. Their values after the resume point are not bitwise those of the
-    # uninterrupted run: some LIGGGHTS state does not survive its restart file (see the coupled-resume note in
-    # scripts/contraction/coupled.py): times are the same steps (1e-12 s), positions agree to 1e-6 m (measured
-    # ~1.4e-9 m on the 33k-cell mesh of 2026-12-15; 1.0e-7 m in one of 32 rows on the 40,900-cell test mesh of
-    # 2026-12-16, where the particles meet the wall in its finer cells and the lost state grows through the
-    # contacts), velocities and spins to 1e-2 of each column's scale (measured ~1e-4 on the old mesh; on the test
-    # mesh 1.2e-3 in one of 32 rows, the last impact). The lost state is an open defect (the resume is not
-    # bitwise). Serial vs 2 ranks and twoWayMPI vs twoWayFiles are exact to 1e-9.
+    # The resumed run restores the DEM's per-atom forces and torques of its write (not recomputed from the
+    # full-step velocities: the log would say so) and integrates on from exactly that state. Its impacts are the
+    # same to the step; their values agree to round-off as amplified by the release layers' packed contacts:
+    # measured on the 40,900-cell test mesh (2026-12-16) positions within 2e-13 m, velocities and spins within
+    # 1.6e-9 of each column's scale, in 8 of 32 rows, the others bitwise (before the forces were restored from
+    # the right write: 1e-7 m and 1.2e-3). Serial vs 2 ranks and twoWayMPI vs twoWayFiles are exact to 1e-9.
+    log = (run_dir / "CFD" / "log.couplingFoam").read_text()
+    assert "Resuming at time" in log and "per-atom forces are recomputed" not in log
     for col in CLOSE:
         a, b = ours[col].to_numpy(float), ref[col].to_numpy(float)
         if col in ("t_on", "t_off"):
             np.testing.assert_allclose(a, b, rtol=0, atol=1e-12, err_msg=col)
         elif col in ("x", "y", "z"):
-            np.testing.assert_allclose(a, b, rtol=0, atol=1e-6, err_msg=col)
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-11, err_msg=col)
         else:
-            np.testing.assert_allclose(a, b, rtol=0, atol=1e-2 * np.abs(b).max(), err_msg=col)
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-7 * np.abs(b).max(), err_msg=col)

@@ -530,10 +530,17 @@ void Foam::cfdemCloud::evolve
             exchange_->setForces(resumeK_, resumeUf_, resumeF_);
             const fileName restart
             (
-                restartDir()/("liggghts.restart." + mesh_.time().timeName())
+                restartDir()/("liggghts.restart." + resumeTime_)
             );
             if (!exchange_->restoreForces(restart))
             {
+                // without the per-atom forces of the write the first step
+                // after it integrates forces recomputed from the full-step
+                // velocities: the resumed run is no longer bitwise the same
+                WarningInFunction
+                    << restart << ".forces not found: the per-atom forces "
+                    << "are recomputed, and the resumed run differs from an "
+                    << "uninterrupted one at round-off level" << endl;
                 exchange_->refreshForces();
             }
         }
@@ -714,6 +721,7 @@ void Foam::cfdemCloud::readResumeForces()
         }
     }
     resume_ = true;
+    resumeTime_ = mesh_.time().timeName();
     Info<< "Resuming at time " << mesh_.time().timeName()
         << " with the DEM forces of " << file << endl;
 }

@@ -161,6 +161,9 @@ private:
 
         //- Resuming from a write: the forces the DEM held at that moment
         bool resume_ = false;
+        //- The time name of that write (evolve() runs after the first time
+        //  increment, so mesh_.time() has moved on by then)
+        word resumeTime_;
         scalarField resumeK_;
         List<vector> resumeUf_, resumeF_;
 
