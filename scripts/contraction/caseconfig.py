@@ -229,18 +229,19 @@ class Case:
 
     @property
     def reynolds_upstream(self) -> float:
-        """Bulk Reynolds number of the upstream pipe (Newtonian fluids; apparent viscosity otherwise)."""
-        mu = self.fluid.mu if self.fluid.mu is not None else apparent_viscosity(self.fluid, self.geometry.D1,
-                                                                                self.flow.inlet_velocity)
-        return self.fluid.rho * self.flow.inlet_velocity * self.geometry.D1 / mu
+        """Bulk Reynolds number of the upstream pipe (see :func:`pipe_reynolds`)."""
+        return pipe_reynolds(self.fluid, self.geometry.D1, self.flow.inlet_velocity)
 
 
-def apparent_viscosity(fluid: Fluid, D: float, U: float) -> float:
-    """Wall viscosity of a power-law fluid in fully developed pipe flow (Metzner-Reed)."""
+def pipe_reynolds(fluid: Fluid, D: float, U: float) -> float:
+    """Reynolds number of the flow of ``fluid`` at bulk velocity U through a pipe of diameter D: rho U D / mu, and
+    for a power-law fluid the Metzner-Reed generalised number rho U^(2-n) D^n / (K 8^(n-1) ((3n+1)/(4n))^n), whose
+    laminar friction factor is 16 / Re as for a Newtonian liquid."""
+    if fluid.mu is not None:
+        return fluid.rho * U * D / fluid.mu
     assert fluid.K is not None and fluid.n is not None
     n = fluid.n
-    gamma_w = (3 * n + 1) / (4 * n) * 8 * U / D
-    return fluid.K * gamma_w ** (n - 1)
+    return fluid.rho * U ** (2 - n) * D**n / (fluid.K * 8 ** (n - 1) * ((3 * n + 1) / (4 * n)) ** n)
 
 
 # ------------------------------------------------------------------------------------------- parsing helpers

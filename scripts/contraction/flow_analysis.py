@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from foamlib import FoamFieldFile
 
-from .caseconfig import Case, Fluid
+from .caseconfig import Case, Fluid, pipe_reynolds
 from .foamrun import run_foam, time_dirs
 
 
@@ -87,18 +87,10 @@ def flow_summary(case: Case, cfd: Path) -> dict:
         "dpdz_downstream_Pa_m": down,
         "dpdz_downstream_theory_Pa_m": down_th,
         "dpdz_downstream_error": down / down_th - 1.0,
-        "downstream_x_plus": (0.6 * g.L2) / (g.D2 * max(_reynolds(case.fluid, g.D2, U2), 1e-30)),
-        "reynolds_upstream": _reynolds(case.fluid, g.D1, U1),
-        "reynolds_downstream": _reynolds(case.fluid, g.D2, U2),
+        "downstream_x_plus": (0.6 * g.L2) / (g.D2 * max(pipe_reynolds(case.fluid, g.D2, U2), 1e-30)),
+        "reynolds_upstream": pipe_reynolds(case.fluid, g.D1, U1),
+        "reynolds_downstream": pipe_reynolds(case.fluid, g.D2, U2),
     }
-
-
-def _reynolds(fluid: Fluid, D: float, U: float) -> float:
-    if fluid.mu is not None:
-        return fluid.rho * U * D / fluid.mu
-    assert fluid.K is not None and fluid.n is not None
-    n = fluid.n  # Metzner-Reed generalised Reynolds number
-    return fluid.rho * U ** (2 - n) * D**n / (fluid.K * ((3 * n + 1) / (4 * n)) ** n * 8 ** (n - 1))
 
 
 def is_developed(x_plus: float) -> bool:

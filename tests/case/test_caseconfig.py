@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from contraction.caseconfig import CaseError, MESH_PRESETS, load_case, parse_case
+from contraction.flow_analysis import developed_gradient
 from tests.conftest import run_contraction
 
 BAD = [
@@ -57,6 +58,17 @@ def test_base_fluid_is_turbulent_near_re_4900(default_case: Path) -> None:
     assert case.fluid.turbulence == "kOmegaSST"
     assert case.reynolds_upstream == pytest.approx(1020 * 2.5 * 0.05 / 0.026)
     assert 4800 < case.reynolds_upstream < 5000
+
+
+def test_power_law_reynolds_is_metzner_reed(default_case: Path) -> None:
+    # K = 1.2 Pa s^n, n = 0.6, rho = 1020, U = 2.5 m/s, D = 0.05 m, by hand
+    case = load_case(default_case, ["fluid.name=powerLaw"])
+    by_hand = 1020 * 2.5**1.4 * 0.05**0.6 / (1.2 * 8**-0.4 * (2.8 / 2.4) ** 0.6)
+    assert case.reynolds_upstream == pytest.approx(by_hand, rel=1e-12)
+    # what makes it the right generalisation: the developed laminar friction factor is 16 / Re, as for a
+    # Newtonian liquid (tau_w from the power-law pipe solution, independent of the Reynolds number's formula)
+    f = -developed_gradient(case.fluid, 0.05, 2.5) * 0.05 / 4 / (0.5 * 1020 * 2.5**2)
+    assert f == pytest.approx(16 / case.reynolds_upstream, rel=1e-12)
 
 
 def test_power_law_rejects_newtonian_viscosity() -> None:
