@@ -33,6 +33,7 @@ from .dem import find_dem_driver, liggghts_error, render_dem, run_steps, templat
 from .flowcase import atomic_write_json
 from .foamrun import FoamError, foam_env, mpirun_prefix, pressure_coarsest_cells, run_foam, time_dirs
 from .render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
+from .vtk_series import finish_vtk
 
 FIELDS = ("U", "p", "nut", "k", "omega", "epsilon")
 
@@ -208,6 +209,8 @@ def run_coupled(case: Case, run_dir: Path) -> dict:
         raise FoamError(f"LIGGGHTS stopped: {reason} (see {dem / 'log.liggghts'})") from err
     if t is not None:
         merge_tables(run_dir, t)
+    assert case.dem is not None
+    finish_vtk(dem, case.dem.dem.dt)
     summary = coupled_summary(run_dir)
     atomic_write_json(cfd / "coupled-summary.json", summary)
     return summary

@@ -40,6 +40,7 @@ from .foamrun import FoamError, mpirun_prefix
 from .inlet_profile import axial_profile
 from .render import LIGGGHTS_TEMPLATES, ROOT, render_tree
 from .wall_stl import write_wall_stls
+from .vtk_series import finish_vtk
 
 #: LIGGGHTS material types: the walls are type 1, so that the smallest type in use is always 1 (LIGGGHTS stops
 #: at its next init, e.g. a restart write, when no particle of type 1 is left: "Atom types must start from 1")
@@ -263,6 +264,7 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
         "seed_template": _prime_at_least(10007 + 3 * seed), "seed_dist": _prime_at_least(20011 + 3 * seed),
         "seed_insert": _prime_at_least(30011 + 3 * seed),
         "thermo_every": num.thermo_every, "write_every": num.write_every, "couple_every": num.coupling_every,
+        "vtk_every": num.vtk_every,
         "post_dir": "post", "z_step": g.z_step, "target_r_inner": g.D2 / 2, "target_r_outer": g.D1 / 2,
         "collision_distance": rec.collision_distance, "snapshot_distance": rec.snapshot_distance,
         "snapshot_every": rec.snapshot_every,
@@ -364,7 +366,7 @@ def run_driver(dem_dir: Path, n_steps: int, np_: int = 1, write_every: int | Non
     except FoamError as err:
         raise DemError(str(err)) from None
     cmd = launcher + [str(driver), "-in", "in.dem", "-recorders", "recorders.txt",
-                                 "-steps", str(n_steps), "-vtk", "post/vtk"]
+                                 "-steps", str(n_steps)]
     if write_every:
         cmd += ["-writeEvery", str(write_every)]
     t0 = time.perf_counter()
@@ -392,5 +394,6 @@ def run_dem_case(case: Case, run_dir: Path, np_: int | None = None,
     counts = {name: max(0, len((post / f"{name}.csv").read_text().splitlines()) - 1)
               for name in ("impacts", "collisions", "snapshots") if (post / f"{name}.csv").is_file()}
     summary |= {"particles": len(released), "rows": counts}
+    finish_vtk(run_dir / "DEM", case.dem.dem.dt)
     atomic_write_json(run_dir / "DEM" / "dem-summary.json", summary)
     return summary

@@ -60,8 +60,9 @@ class DemNumerics:
                                 # with identical results; dense packings want the default
     gravity: tuple[float, float, float] = (0.0, -9.81, 0.0)  # m/s2; the axis z is horizontal by default
     coupling_every: int = 20    # CFD step / DEM step (the paper: 4e-5 / 2e-6)
-    write_every: int = 5000     # DEM steps between VTK / table writes
+    write_every: int = 5000     # DEM steps between restart / table writes
     thermo_every: int = 1000
+    vtk_every: int = 1000       # DEM steps between particle VTK frames (DEM/post/vtk/particles.pvd)
     processors: str = "* * *"   # LIGGGHTS processor grid (x y z)
 
     @property
@@ -191,6 +192,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         coupling_every=s.integer("coupling_every", N.coupling_every, lo=1, hi=100000),
         write_every=s.integer("write_every", N.write_every, lo=1, hi=10**9),
         thermo_every=s.integer("thermo_every", N.thermo_every, lo=1, hi=10**9),
+        vtk_every=s.integer("vtk_every", N.vtk_every, lo=1, hi=2**31 - 2),
         processors=_processors(s, "processors", N.processors),
     )
 

@@ -70,6 +70,36 @@ def test_both_layers_hit_the_reducing_wall(serial):
     assert len(analysed) == len(on_target)
 
 
+def test_particle_vtk_series_opens_with_meshio(serial):
+    # DEM/post/vtk: one .vtu frame per dem.vtk_every DEM steps, listed with its time in particles.pvd, each holding
+    # the particles LIGGGHTS counted at that step (its thermo lines), and the wall meshes once
+    import xml.etree.ElementTree as ET
+
+    import meshio
+
+    vtk = serial / "DEM/post/vtk"
+    assert not list(vtk.glob("*.dump")), "every text frame is converted"
+    frames = [(float(d.get("timestep")), vtk / d.get("file")) for d in ET.parse(vtk / "particles.pvd").iter("DataSet")]
+    assert len(frames) == 11                 # 0.02 s, a frame every 1000 steps of 2e-6 s
+    atoms = {}
+    for line in (serial / "DEM/log.liggghts").read_text().splitlines():
+        parts = line.split()
+        if len(parts) == 3 and parts[0].isdigit() and parts[1].isdigit():
+            atoms[int(parts[0])] = int(parts[1])
+    for t, path in frames:
+        step = int(path.stem.split("_")[1])
+        assert t == pytest.approx(step * 2e-6, rel=1e-12)
+        mesh = meshio.read(path)
+        assert len(mesh.points) == atoms[step] >= 110
+        assert set(mesh.point_data) >= {"id", "type", "radius", "velocity", "speed", "wall_contact"}
+        assert set(np.unique(mesh.point_data["type"])) <= {2, 3}          # layers I and J
+        assert (np.abs(mesh.point_data["radius"] - 0.000325) < 1e-9).all()
+    walls = meshio.read(vtk / "walls.vtu")
+    summary = json.loads((serial / "flow/mesh-summary.json").read_text())
+    assert len(walls.cells_dict["triangle"]) == sum(summary["stl_triangles"].values())
+    assert sorted(p.name for p in vtk.iterdir() if p.name.startswith("walls")) == ["walls.vtu"]
+
+
 def _same_table(a: Path, b: Path, rtol: float) -> None:
     ta, tb = pd.read_csv(a / "DEM/post/impacts.csv"), pd.read_csv(b / "DEM/post/impacts.csv")
     assert len(ta) == len(tb) > 0
