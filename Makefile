@@ -28,8 +28,9 @@ DEMO_SET   := release.distance=0.03 dem.end_time=0.06
 DEMO_J     ?= 2
 # make paper: the paper's release 300 mm upstream; every member runs until 1.1 x its slowest particle's travel
 # time to the reducing wall (1.6 / 0.96 / 0.68 s crosslinked, 0.29 / 0.17 / 0.12 s base at 1.5 / 2.5 / 3.5 m/s);
-# a write (and resume point) every 0.05 s: on the medium mesh a write of the CFD fields costs as much as 10 ms of run
-PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000
+# a write (and resume point) and a particle VTK frame every 0.05 s: on the medium mesh a write of the CFD fields
+# costs as much as 10 ms of run, and 1.6 s of frames every 2 ms would be 800 per member
+PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000 dem.vtk_every=25000
 PAPER_J    ?= 2
 
 # Every variable that reaches a shell is checked before any command runs: letters, digits and . , _ - + = / : @ %
