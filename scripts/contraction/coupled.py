@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .caseconfig import Case
+from .demconfig import MAX_RAYLEIGH_FRACTION
 from .dem import find_dem_driver, liggghts_error, render_dem, run_steps, template_values as dem_template_values
 from .flowcase import atomic_write_json
 from .foamrun import FoamError, foam_env, mpirun_prefix, pressure_coarsest_cells, run_foam, time_dirs
@@ -68,7 +69,7 @@ def coupled_values(case: Case) -> dict[str, object]:
         "collision_distance": spec.recorders.collision_distance,
         "snapshot_distance": spec.recorders.snapshot_distance,
         "snapshot_every": spec.recorders.snapshot_every,
-        "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,
+        "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION, "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,
         "d": spec.particles.d,
     }
 

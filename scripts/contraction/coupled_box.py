@@ -7,6 +7,7 @@ import shutil
 from pathlib import Path
 from typing import Mapping
 
+from .demconfig import MAX_RAYLEIGH_FRACTION
 from .foamrun import run_foam
 from .render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
 
@@ -17,7 +18,8 @@ def prepare_box_case(dem_input: str, values: Mapping[str, object], run_dir: str 
     if run_dir.exists():
         shutil.rmtree(run_dir)
     cfd, dem = run_dir / "CFD", run_dir / "DEM"
-    render_tree([FOAM_TEMPLATES / "coupledBox"], cfd, values)
+    # the DEM step limit of the Rayleigh check is the case files' one (demconfig.MAX_RAYLEIGH_FRACTION)
+    render_tree([FOAM_TEMPLATES / "coupledBox"], cfd, {**values, "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION})
     render_tree([LIGGGHTS_TEMPLATES / dem_input], dem, values)
     (dem / "post").mkdir(parents=True, exist_ok=True)
     run_foam("blockMesh", cfd)

@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 
 from .caseconfig import Case, CaseError, Fluid, Geometry
-from .demconfig import DemSpec, Particles, hertz_contact_time
+from .demconfig import MAX_RAYLEIGH_FRACTION, DemSpec, Particles, hertz_contact_time
 from .flowcase import atomic_write_json, software_versions
 from .foamrun import FoamError, mpirun_prefix
 from .inlet_profile import axial_profile
@@ -255,7 +255,7 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
         "e_matrix": _matrix(e_pp, e_pw), "mu_matrix": _matrix(m.mu_pp, m.mu_pw),
         "mur_matrix": _matrix(m.mur_pp, m.mur_pw),
         "dt": num.dt, "g": g_mag, "g_vector": " ".join(repr(c) for c in g_dir),
-        "check_every": num.write_every, "dt_warn_fraction": 0.3,
+        "check_every": num.write_every, "dt_warn_fraction": MAX_RAYLEIGH_FRACTION,
         "release_include": "feed.in" if rel.mode == "feed" else "layers.in",
         "feed_type": LAYER_TYPES["F"], "layer_of_type": layer_of_type(rel.mode == "feed"), "feed_concentration": rel.concentration,
         "feed_massrate": rel.concentration * U * area, "feed_radius": g.D1 / 2 - spec.particles.d,

@@ -230,7 +230,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         raise CaseError(
             f"{source}: dem.dt = {numerics.dt:g} s is {100 * fraction:.1f} % of the Rayleigh time "
             f"{spec.rayleigh_time:.4g} s (Eq. 34, d = {particles.d:g} m, E_p = {materials.E_p:g} Pa); allowed: "
-            f"dt <= {MAX_RAYLEIGH_FRACTION * spec.rayleigh_time:.4g} s (30 %)")
+            f"dt <= {MAX_RAYLEIGH_FRACTION * spec.rayleigh_time:.4g} s ({100 * MAX_RAYLEIGH_FRACTION:g} %)")
     if geometry is not None and release.mode == "layers":
         if release.distance >= geometry.L1:
             raise CaseError(f"{source}: release.distance = {release.distance} must be smaller than geometry.L1 = "

@@ -253,7 +253,7 @@ void Foam::cfdemCloud::checkTimeSteps()
         const scalar nu = rc.get<scalar>("poissonsRatio");
         const scalar rho = rc.get<scalar>("density");
         const scalar d = rc.get<scalar>("diameter");
-        const scalar maxFraction = rc.getOrDefault<scalar>("maxFraction", 0.3);
+        const scalar maxFraction = rc.get<scalar>("maxFraction");
         const scalar G = E/(2*(1 + nu));
         // Rayleigh time step (paper Eq. 34)
         const scalar dtR =
