@@ -134,6 +134,40 @@ def steady_case(case: Case, base: Path, run_dir: Path, iterations: int) -> Path:
     return flow
 
 
+def dem_loop(run_dir: Path) -> float:
+    """LIGGGHTS' own loop time of a dem-10k run (its log's 'Loop time of' lines)."""
+    return sum(float(line.split()[3]) for line in (run_dir / "DEM" / "log.bench").read_text().splitlines()
+               if line.startswith("Loop time of"))
+
+
+def scaling_table(runs: list[Run], med: dict[str, float], iters: dict[str, dict[str, int]],
+                  ref: int) -> list[dict]:
+    """Per run: median wall time, speed-up and parallel efficiency against ``ref`` ranks, solver iterations."""
+    rows = []
+    for run in runs:
+        speedup = med[Run(run.variant, ref, run.legacy).name] / med[run.name]
+        rows.append({"run": run.name, "variant": run.variant, "ranks": run.ranks, "legacy": run.legacy,
+                     "median_wall_s": med[run.name], "speedup": speedup, "efficiency": speedup * ref / run.ranks,
+                     **{f"{f}_iterations": n for f, n in iters.get(run.name, {}).items()}})
+    return rows
+
+
+def legacy_ratios(runs: list[Run], med: dict[str, float]) -> dict[str, float]:
+    """Median wall time of the legacy pressure solver over the shipped one, per variant and rank count."""
+    return {Run(r.variant, r.ranks).name: med[r.name] / med[Run(r.variant, r.ranks).name] for r in runs if r.legacy}
+
+
+def print_table(rows: list[dict], legacy_ratio: dict[str, float], title: str) -> None:
+    print(f"\n{title}")
+    print(f"{'run':34s} {'wall s':>8s} {'speed-up':>9s} {'eff.':>6s} {'p iter.':>8s}")
+    for row in rows:
+        p = row.get("p_iterations")
+        print(f"{row['run']:34s} {row['median_wall_s']:8.1f} {row['speedup']:9.2f} {row['efficiency']:6.2f} "
+              f"{'' if p is None else p:>8}")
+    for name, ratio in legacy_ratio.items():
+        print(f"legacy / shipped pressure solver, {name}: {ratio:.2f}")
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -193,11 +227,6 @@ def main(argv: list[str] | None = None) -> int:
         log = next(where.glob("log.*Foam"))
         return {f: solver_iterations(log, f) for f in ("p", "Ux", "Uy", "Uz")}
 
-    def dem_loop(run_dir: Path) -> float:
-        """LIGGGHTS' own loop time of a dem-10k run (its log's 'Loop time of' lines)."""
-        return sum(float(line.split()[3]) for line in (run_dir / "DEM" / "log.bench").read_text().splitlines()
-                   if line.startswith("Loop time of"))
-
     runs = [Run(v, r) for v in args.chosen for r in args.rank_list]
     if args.legacy:
         runs += [Run(v, r, legacy=True) for v in args.chosen if v in LEGACY for r in args.rank_list]
@@ -220,17 +249,8 @@ def main(argv: list[str] | None = None) -> int:
                 loop[run.name].append(dem_loop(run_dir))
 
     med = {name: median(v) for name, v in wall.items()}
-    ref = args.rank_list[0]
-    rows = []
-    for run in runs:
-        t_ref = med[Run(run.variant, ref, run.legacy).name]
-        speedup = t_ref / med[run.name]
-        rows.append({"run": run.name, "variant": run.variant, "ranks": run.ranks, "legacy": run.legacy,
-                     "median_wall_s": med[run.name], "speedup": speedup,
-                     "efficiency": speedup * ref / run.ranks, **{f"{f}_iterations": n for f, n in
-                                                                 iters.get(run.name, {}).items()}})
-    legacy_ratio = {Run(r.variant, r.ranks).name: med[r.name] / med[Run(r.variant, r.ranks).name]
-                    for r in runs if r.legacy}
+    rows = scaling_table(runs, med, iters, args.rank_list[0])
+    legacy_ratio = legacy_ratios(runs, med)
     report = {
         "preset": args.preset, "cells": cells, "ranks": args.rank_list, "cfd_steps": args.steps,
         "dem_steps": n_dem, "simple_iterations": args.iterations, "repeats": args.repeats,
@@ -241,14 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         "target": {"speedup_2_ranks": 1.6, "serial_legacy_over_shipped_at_least": 1 / 1.05},
     }
     (args.out / "bench-scaling.json").write_text(json.dumps(report, indent=2))
-    print(f"\n{args.preset} mesh, {cells:,} cells; medians of {args.repeats} repeats")
-    print(f"{'run':34s} {'wall s':>8s} {'speed-up':>9s} {'eff.':>6s} {'p iter.':>8s}")
-    for row in rows:
-        p = row.get("p_iterations")
-        print(f"{row['run']:34s} {row['median_wall_s']:8.1f} {row['speedup']:9.2f} {row['efficiency']:6.2f} "
-              f"{'' if p is None else p:>8}")
-    for name, ratio in legacy_ratio.items():
-        print(f"legacy / shipped pressure solver, {name}: {ratio:.2f}")
+    print_table(rows, legacy_ratio, f"{args.preset} mesh, {cells:,} cells; medians of {args.repeats} repeats")
     print(f"wrote {args.out / 'bench-scaling.json'}")
     return 0
 

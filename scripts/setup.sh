@@ -27,10 +27,11 @@ as_root() {
 }
 
 # ---------------------------------------------------------------- 1. Debian packages
-# the gmsh wheel's libgmsh links GLU/X11/Xft/Xcursor/Xinerama (named here, not left to openfoam's recommends)
+# the gmsh wheel's libgmsh links GLU/X11/Xft/Xcursor/Xinerama (named here, not left to openfoam's recommends);
+# e2fsprogs brings chattr, with which the reliability tests make a folder unwritable even for root
 PACKAGES=(openfoam libopenfoam liggghts libliggghts-dev openmpi-bin libopenmpi-dev
           g++ make flex bzip2 xz-utils dpkg-dev
-          libglu1-mesa libgl1 libxcursor1 libxft2 libxinerama1 libgomp1)
+          libglu1-mesa libgl1 libxcursor1 libxft2 libxinerama1 libgomp1 e2fsprogs)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

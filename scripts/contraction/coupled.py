@@ -58,7 +58,8 @@ def coupled_values(case: Case) -> dict[str, object]:
         "end_time": steps * cfd_dt, "cfd_dt": cfd_dt,
         "write_every": max(1, num.write_every // num.coupling_every),
         "keep_writes": case.coupling.keep_writes,
-        "np": case.np, "p_coarsest_cells": pressure_coarsest_cells(case.np), "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
+        "np": case.np, "p_coarsest_cells": pressure_coarsest_cells(case.np),
+        "coupling_mode": case.coupling.mode, "data_exchange": case.coupling.exchange,
         "void_fraction_model": case.coupling.void_fraction, "ddt_alpha": case.coupling.ddt_alpha,
         "vf_deposit": case.coupling.deposit,
         "vf_bandwidth": case.coupling.averaging_width * spec.particles.d,
@@ -69,7 +70,8 @@ def coupled_values(case: Case) -> dict[str, object]:
         "collision_distance": spec.recorders.collision_distance,
         "snapshot_distance": spec.recorders.snapshot_distance,
         "snapshot_every": spec.recorders.snapshot_every,
-        "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION, "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,
+        "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION,
+        "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,
         "d": spec.particles.d,
     }
 

@@ -17,9 +17,10 @@ import meshio
 import numpy as np
 import pandas as pd
 
+from .mesh import WALLS
+
 DUMP = re.compile(r"particles_(\d+)\.dump")
 FRAME = re.compile(r"particles_(\d+)\.vtu")
-WALLS = ("upstreamWall", "reducingWall", "downstreamWall")
 
 
 def read_dump(path: Path) -> tuple[int, pd.DataFrame]:

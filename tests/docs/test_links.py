@@ -54,5 +54,10 @@ def test_quoted_repository_paths_exist(doc):
 
 @pytest.mark.parametrize("doc", DOCUMENTS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_no_reference_outside_the_repository(doc):
+    # a link, or a quoted path into a folder (`../a/b`), that climbs out of the clone names something its users do
+    # not have (a one-level value such as a case file's `../flows` is relative to a run directory, not to the doc)
     text = doc.read_text()
-    assert "../shared" not in text and "shared/paper" not in text and "shared/docs" not in text
+    climbing = [m.group(1) for m in LINK.finditer(text) if m.group(1).startswith("../")]
+    climbing += [m.group(1) for m in QUOTED.finditer(text) if re.match(r"(\.\./)+[^/]+/", m.group(1))]
+    outside = [ref for ref in climbing if not (doc.parent / ref).resolve().is_relative_to(ROOT)]
+    assert not outside, f"{doc.relative_to(ROOT)}: refers outside the repository: {outside}"

@@ -1,10 +1,12 @@
 """Folders the toolkit cannot write: one line naming the folder, a non-zero exit, nothing written, no traceback.
 
-The folders are made immutable (``chattr +i``), which refuses even root (the permission bits do not: the tests
-run as root on the CI machine); where the file system has no immutable flag the tests are skipped, saying so."""
+The folders are made read-only: by their permission bits for a user, and for root (the CI machine runs the tests
+as root, whom the bits do not stop) with the immutable flag, ``chattr +i``; only where root meets a file system
+without that flag are the tests skipped, saying so."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -24,14 +26,27 @@ EROSION_POST = [sys.executable, "-m", "erosion_post.cli"]
 
 @contextmanager
 def immutable(*dirs: Path) -> Iterator[None]:
+    """The folders unwritable for this user: read-only permission bits for a user, the immutable flag for root
+    (whom the bits do not stop)."""
+    if os.getuid() != 0:
+        modes = {d: d.stat().st_mode for d in dirs}
+        try:
+            for d in dirs:
+                d.chmod(0o555)
+            yield
+        finally:
+            for d, mode in modes.items():
+                d.chmod(mode)
+        return
     chattr = shutil.which("chattr")
     if chattr is None:
-        pytest.skip("chattr (e2fsprogs) not installed: cannot make a folder unwritable for root")
+        pytest.fail("chattr not found: make setup installs e2fsprogs, which has it")
     done = []
     try:
         for d in dirs:
             if subprocess.run([chattr, "+i", str(d)], capture_output=True).returncode != 0:
-                pytest.skip(f"{d}: the file system has no immutable flag (chattr +i failed)")
+                pytest.skip(f"{d}: the file system has no immutable flag (chattr +i failed), and root ignores "
+                            "the permission bits")
             done.append(d)
         yield
     finally:

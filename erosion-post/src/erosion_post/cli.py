@@ -152,7 +152,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
 def cmd_compare(args: argparse.Namespace) -> int:
     from erosion_post.compare import compare_outputs
 
-    check_writable([args.out / "comparison.json"])
+    check_writable([args.out / "claims.csv"])
     batch = compare_outputs(args.run_dirs, args.out, measured=args.measured, measured_fluid=args.measured_fluid,
                             measured_velocity=args.measured_velocity, quiet=args.quiet)
     written = batch.commit()
@@ -164,7 +164,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_figures(args: argparse.Namespace) -> int:
     from erosion_post.figures import figure_batch
 
-    check_writable([args.out / "figure.png"])
+    check_writable([args.out / "fig08_depth_difference.png"])
     batch = figure_batch(args.run_dirs, args.out, measured=args.measured, quiet=args.quiet,
                          warn=lambda m: _warn(m, args.quiet))
     written = batch.commit()
