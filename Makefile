@@ -53,7 +53,7 @@ _rp := )
 $(if $(call _left,$(subst $(_lp),,$(subst $(_rp),,$(K)))),$(error make: K='$(K)': allowed: a pytest -k \
   expression of letters, digits, . , _ - + = / : @ %, spaces and parentheses))
 
-.PHONY: help setup test validate bench bench-scaling demo paper convergence sweep report slurm need-study flow mesh clean
+.PHONY: help setup test validate bench bench-scaling demo paper convergence sweep report slurm need-study flow mesh render clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
@@ -72,6 +72,7 @@ help:
 	@echo "make bench-scaling [SCALING_ARGS=--legacy]  strong scaling only (medium mesh; runs/bench-scaling/)"
 	@echo "make flow CASE=.. RUN=.. NP=.. SET='flow.inlet_velocity=3.5 ...'   one flow case"
 	@echo "make mesh CASE=.. RUN=..   mesh and wall STLs only"
+	@echo "make render RUN=runs/demo/u2.5-crosslinked-s1   pictures of a finished member: RUN/render/*.png, views.py"
 
 setup:
 	@bash scripts/setup.sh
@@ -134,6 +135,9 @@ convergence: setup
 	$(CONTRACTION) convergence $(CASE) --name demo --runs-dir $(RUNS) --levels $(CONV_LEVELS) --ratio $(CONV_RATIO) \
 		--seeds $(CONV_SEEDS) --preset coarse --np $(NP) $(foreach s,$(DEMO_SET) $(CONV_BASE) $(SET),--set $(s)) \
 		-j $(DEMO_J)
+
+render: setup
+	$(CONTRACTION) render $(RUN)
 
 flow: setup
 	$(VENV)/bin/contraction flow $(CASE) --run-dir $(RUN) --np $(NP) $(foreach s,$(SET),--set $(s))

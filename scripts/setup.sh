@@ -28,10 +28,12 @@ as_root() {
 
 # ---------------------------------------------------------------- 1. Debian packages
 # the gmsh wheel's libgmsh links GLU/X11/Xft/Xcursor/Xinerama (named here, not left to openfoam's recommends);
-# e2fsprogs brings chattr, with which the reliability tests make a folder unwritable even for root
+# e2fsprogs brings chattr, with which the reliability tests make a folder unwritable even for root;
+# paraview (pvbatch) renders `contraction render`'s pictures headless under Xvfb (xvfb-run needs xauth)
 PACKAGES=(openfoam libopenfoam liggghts libliggghts-dev openmpi-bin libopenmpi-dev
           g++ make flex bzip2 xz-utils dpkg-dev
-          libglu1-mesa libgl1 libxcursor1 libxft2 libxinerama1 libgomp1 e2fsprogs)
+          libglu1-mesa libgl1 libxcursor1 libxft2 libxinerama1 libgomp1 e2fsprogs
+          paraview xvfb xauth)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -45,7 +47,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
     say "Debian packages present (${#PACKAGES[@]} checked)"
 fi
-for exe in simpleFoam gmshToFoam checkMesh decomposePar reconstructPar mpirun liggghts; do
+for exe in simpleFoam gmshToFoam checkMesh decomposePar reconstructPar mpirun liggghts pvbatch xvfb-run; do
     command -v "$exe" >/dev/null 2>&1 || fail "'$exe' not found on PATH after installing the packages"
 done
 

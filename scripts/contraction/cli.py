@@ -5,6 +5,7 @@
     contraction check CASE.toml                 validate a case file and print the resolved parameters
     contraction dem CASE.toml --run-dir DIR     DEM-only run (no liquid): release, impacts, collisions
     contraction member --run-dir DIR            one member end to end (mesh .. analyze), resuming
+    contraction render RUN_DIR                  pictures of a member: flow + tracks, the wall's edge, erosion map
     contraction clean DIR                       remove what the toolkit wrote into a member directory
     contraction sweep CASE.toml --study NAME    render and run a study (velocities x fluids x seeds), -j parallel
     contraction report --study NAME             aggregate a study's finished members into runs/NAME/report/
@@ -22,6 +23,7 @@ from pathlib import Path
 from .caseconfig import CaseError, load_case
 from .dem import DemError
 from .foamrun import FoamError
+from .pictures import VIEWS
 from .render import TemplateError
 from .study_cli import COMMANDS as STUDY_COMMANDS, add_study_commands, run_study_command
 
@@ -61,6 +63,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--run-dir", type=Path, required=True, help="member directory holding member.toml")
     p.add_argument("--np", type=int, default=None, help="MPI ranks (overrides run.np of member.toml)")
     p.add_argument("--until", default=None, help="stop after this step (mesh, flow, dem, coupled, analyze)")
+    p = sub.add_parser("render", help="pictures of a member run (ParaView pvbatch under xvfb-run)",
+                       description="Renders RUN_DIR/render/flow.png (axial slice coloured by |U|, particle tracks "
+                                   "by speed), wall.png (the reducing wall's inner edge: mesh edges, tracks, first "
+                                   "contacts) and erosion.png (the reducing wall from upstream coloured by erosion "
+                                   "depth, the sample region outlined), and views.py: the same views as a ParaView "
+                                   "Python script to open interactively.")
+    p.add_argument("run_dir", type=Path, help="member run directory (after `contraction member`)")
+    p.add_argument("--views", default=",".join(VIEWS),
+                   help=f"comma-separated views to render (default and allowed: {','.join(VIEWS)})")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default RUN_DIR/render)")
+    p.add_argument("--depth-model", default="paper",
+                   help="erosion model whose depth colours the erosion view (default paper; any of the run's "
+                        "analysis models: paper, finnie, oka, dnv, ahlert)")
+    p.add_argument("--no-particles", action="store_true", help="draw the flow, mesh and wall only")
     p = sub.add_parser("clean", help="remove what the toolkit wrote into a member directory (Allclean)",
                        description="Removes the member's outputs (flow/, DEM/, CFD/, analysis/, logs, markers, "
                                    "run.json, member.toml) and nothing else: a directory without a member case "
@@ -95,6 +111,17 @@ def _command(args) -> int:
             return 1
         print(f"clean: removed {len(removed)} entr{'y' if len(removed) == 1 else 'ies'} of {args.run_dir}"
               + (f"; kept {len(kept)} the toolkit did not write: {', '.join(kept)}" if kept else ""))
+        return 0
+    if args.command == "render":
+        from .pictures import RenderError, render_member
+        try:
+            s = render_member(args.run_dir, [v for v in args.views.split(",") if v], args.out, args.depth_model,
+                              with_particles=not args.no_particles)
+        except RenderError as exc:
+            print(f"contraction: error: {exc}", file=sys.stderr)
+            return 1
+        print(f"render: {', '.join(s['files'])} ({s['tracks']} tracks from {s['frames']} VTK frames, "
+              f"{s['contacts']} first contacts; {s['wall_time_s']:.1f} s)")
         return 0
     if args.command == "member":
         from .member import StepError, run_member

@@ -6,7 +6,8 @@ Layout (this module owns it)::
 
     RUNS/<name>/convergence/
         levels/L<k>/...          level k as a study (sweep): its members, its flow
-        levels.csv               one row per level: cells, near-wall cell size, wall time, the scalars below
+        pictures/L<k>/wall.png   the reducing wall's inner edge with the mesh, the tracks and the first contacts
+    levels.csv               one row per level: cells, near-wall cell size, wall time, the scalars below
         profiles.csv             per level and radial bin: impacts, speed, normal and tangential velocity, angle,
                                  crater depth (pooled over the seeds), erosion depth (mean over the seeds)
         gci.csv                  per scalar: observed order and grid convergence index of the three finest levels
@@ -31,6 +32,7 @@ import pandas as pd
 
 from .caseconfig import CaseError, parse_case, same_mesh
 from .gci import grid_convergence
+from .events import first_contact_rows
 from .study import StudyError, atomic_write_text, common_raw, members_of, sweep, sweep_spec
 
 #: the scalars of a level, their labels and units
@@ -108,7 +110,7 @@ def level_specs(spec: ConvergenceSpec, sizes: Sequence[tuple[float, float, float
 def first_contacts(impacts: pd.DataFrame, wall: str = "reducingWall") -> pd.DataFrame:
     """Each particle's first contact with ``wall``: speed, normal (towards the wall) and tangential velocity at
     onset and the impact angle to the wall plane."""
-    rows = impacts[impacts["wall"] == wall].sort_values(["id", "t_on"]).drop_duplicates("id", keep="first")
+    rows = first_contact_rows(impacts, wall)
     v = rows[["vx_in", "vy_in", "vz_in"]].to_numpy(float)
     n = rows[["nx", "ny", "nz"]].to_numpy(float)
     n = n / np.linalg.norm(n, axis=1, keepdims=True)
@@ -188,7 +190,7 @@ def level_rows(levels: Sequence[Any], study_dirs: Sequence[Path], sizes: Sequenc
         mesh = run["mesh"]
         flow = json.loads((member_dirs[0] / "flow/flow-summary.json").read_text())
         member_wall = sum(t for d in member_dirs for s, t in step_wall_times(d).items() if s in ("dem", "coupled"))
-        row = {"level": k, "mesh": mesh, "wall_cell_d": wall, "edge_cell_d": edge, "wall_growth": growth,
+        row = {"level": k, "member_dir": str(member_dirs[0]), "mesh": mesh, "wall_cell_d": wall, "edge_cell_d": edge, "wall_growth": growth,
                "wall_cell_m": mesh["wall_cell_m"],
                "edge_cell_m": mesh["edge_cell_m"], "cells": mesh["cells"], "seeds": len(members),
                "wall_time_flow_s": flow.get("wall_time_total_s", math.nan),
@@ -304,7 +306,29 @@ def markdown(result: Mapping[str, Any]) -> str:
     lines += [f"| {k} | {_fmt(v['difference'])} | {v['tolerance']} | {'yes' if v['within'] else 'no'} |"
               for k, v in acc.items()]
     lines += ["", "![profiles](profiles.png)", ""]
+    pictures = result.get("pictures") or []
+    if pictures:
+        lines += ["## The reducing wall's inner edge on each level", "",
+                  "`contraction render --views wall` of each level's first member: the mesh in the axial plane, the "
+                  "particle tracks and the particle centres at their first contact with the reducing wall (magenta "
+                  "layer I, cyan layer J); the same camera on every level.", ""]
+        for p in pictures:
+            lines += ([f"![L{p['level']}]({p['file']})", "", f"*L{p['level']}: {p['member']}*", ""] if p["file"]
+                      else [f"L{p['level']} not rendered: {p['reason']}", ""])
     return "\n".join(lines)
+
+
+def level_pictures(rows: Sequence[Mapping[str, Any]], out: Path) -> list[dict[str, Any]]:
+    """View 2 (the reducing wall's inner edge with the mesh) of each level's first member: out/pictures/L<k>/."""
+    from .pictures import try_render
+
+    entries = []
+    for r in rows:
+        member = Path(r["member_dir"])
+        summary, reason = try_render(member, out / "pictures" / f"L{r['level']}", views=["wall"])
+        entries.append({"level": r["level"], "member": member.name, "reason": reason,
+                        "file": f"pictures/L{r['level']}/wall.png" if summary else ""})
+    return entries
 
 
 def write_outputs(spec: ConvergenceSpec, out: Path, rows: list[dict[str, Any]], profiles: list[pd.DataFrame]
@@ -315,11 +339,12 @@ def write_outputs(spec: ConvergenceSpec, out: Path, rows: list[dict[str, Any]], 
               "seeds": spec.seeds, "seed0": spec.seed0, "ratio": spec.ratio, "overrides": list(spec.overrides),
               "levels": rows, "gci": gci, "case_mesh_level": case_mesh_level(spec, rows)}
     result["acceptance"] = acceptance(rows, profiles, result["case_mesh_level"])
-    atomic_write_text(out / "levels.csv", pd.DataFrame([{k: v for k, v in r.items() if k != "mesh"} for r in rows])
-                      .to_csv(index=False))
+    table = [{k: v for k, v in r.items() if k not in ("mesh", "member_dir")} for r in rows]
+    atomic_write_text(out / "levels.csv", pd.DataFrame(table).to_csv(index=False))
     atomic_write_text(out / "profiles.csv", pd.concat(profiles, ignore_index=True).to_csv(index=False))
     atomic_write_text(out / "gci.csv", pd.DataFrame(gci).to_csv(index=False))
     profiles_figure(profiles, rows, out / "profiles.png")
+    result["pictures"] = level_pictures(rows, out)
     atomic_write_text(out / "convergence.json", json.dumps(result, indent=1, default=float) + "\n")
     atomic_write_text(out / "convergence.md", markdown(result))
     return result

@@ -178,7 +178,7 @@ STEP_RESUME_STATE: dict[str, tuple[str, ...]] = {"coupled": ("DEM/restart", "exc
 
 #: every top-level entry a member's pipeline writes into its run directory (Allclean removes these and no other)
 OWNED_ENTRIES = ("member.toml", "run.json", "sweep.json", ".sweep.lock", ".done", "flow", "DEM", "CFD", "analysis",
-                 "exchange", *(f"log.{s}" for s in (*STEPS, "sweep")), *(f".stdout.{s}" for s in STEPS),
+                 "exchange", "render", "log.render", *(f"log.{s}" for s in (*STEPS, "sweep")), *(f".stdout.{s}" for s in STEPS),
                  *(f".stderr.{s}" for s in STEPS))
 
 

@@ -433,6 +433,42 @@ def figures_section(figure_files: Sequence[str], exposure: str = "unknown") -> l
     return lines
 
 
+def write_pictures(finished: Sequence[MemberInfo], out: Path, final: Path) -> list[dict[str, Any]]:
+    """The three views (contraction render) of the first finished member (lowest seed) of each group, into
+    ``out/<member>/`` (moved to ``final/<member>/`` later); one entry per group: its label, member, the picture
+    files relative to the report, or why they could not be made."""
+    from .pictures import VIEWS, try_render
+
+    first: dict[tuple[str, float], MemberInfo] = {}
+    for m in sorted(finished, key=lambda m: (group_key(m), m.member.seed)):
+        first.setdefault(group_key(m), m)
+    entries = []
+    for (fluid, velocity), m in sorted(first.items()):
+        summary, reason = try_render(m.dir, out / m.member.name, final_dir=final / m.member.name)
+        files = [f"{out.name}/{m.member.name}/{v}.png" for v in VIEWS] if summary else []
+        entries.append({"group": f"{fluid}, u = {velocity:g} m/s", "member": m.member.name, "files": files,
+                        "reason": reason, "wall_time_s": summary["wall_time_s"] if summary else None})
+    return entries
+
+
+def pictures_section(entries: Sequence[Mapping[str, Any]]) -> list[str]:
+    from .pictures import CAPTIONS, VIEWS
+
+    if not entries:
+        return []
+    lines = ["## Pictures", "",
+             "One member per group (its lowest seed), rendered with `contraction render` (ParaView); "
+             "`pictures/<member>/views.py` opens the same views in ParaView.", ""]
+    for e in entries:
+        lines += [f"### {e['group']}: {e['member']}", ""]
+        if not e["files"]:
+            lines += [f"Not rendered: {e['reason']}", ""]
+            continue
+        for view, path in zip(VIEWS, e["files"]):
+            lines += [f"![{view}: {CAPTIONS[view]}]({path})", "", f"*{view}: {CAPTIONS[view]}*", ""]
+    return lines
+
+
 def _wall(m: MemberInfo, key: str) -> str:
     v = m.wall_times.get(key)
     return f"{v:.0f}" if v is not None else ""
@@ -536,7 +572,8 @@ def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[M
 
 def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claims: Sequence[Mapping[str, str]],
                     figure_files: Sequence[str], profile_index: Sequence[Mapping[str, Any]], generated: str,
-                    convergence: Mapping[str, Any] | None = None) -> str:
+                    convergence: Mapping[str, Any] | None = None,
+                    pictures: Sequence[Mapping[str, Any]] = ()) -> str:
     finished = [m for m in infos if m.finished]
     groups = ", ".join(f"{g['fluid']} u={g['inlet_velocity']:g} m/s ({len(g['runs'])} repeat(s))" for g in profile_index)
     lines = [f"# Study {study.get('study', '')}: CFD-DEM erosion of the sudden contraction", "",
@@ -551,12 +588,15 @@ def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claim
     lines += depth_difference_section(claims, finished)
     lines += confusion_section(finished)
     lines += figures_section(figure_files, _exposures(finished))
+    lines += pictures_section(pictures)
     lines += members_section(infos)
     lines += skipped_section(infos)
     lines += ["## Files", "",
               "- `profiles/repeats_<fluid>_u<U>.csv`: per bin `<q>_n, <q>_mean, <q>_std, <q>_ci_lo, <q>_ci_hi` "
               "for every quantity of the members' analysis/profile.csv (`_annulus`: the whole reducing wall)",
               "- `claims/claims.csv`, `claims/claims.md`: the claims table", "- `figures/*.png`: the figures",
+              "- `pictures/<member>/`: flow.png, wall.png, erosion.png and views.py (ParaView) of one member per "
+              "group",
               "- `members.csv`: the member table", ""]
     return "\n".join(lines)
 
@@ -606,7 +646,8 @@ def write_report(runs_dir: Path, study: str) -> Path:
         figure_files = sorted(p.name for p in (tmp / "figures").glob("*.png"))
         conv_file = study_dir / "convergence" / "convergence.json"
         convergence = json.loads(conv_file.read_text()) if conv_file.is_file() else None
-        text = report_markdown(data, infos, claims, figure_files, index, generated, convergence)
+        pictures = write_pictures(finished, tmp / "pictures", study_dir / "report" / "pictures")
+        text = report_markdown(data, infos, claims, figure_files, index, generated, convergence, pictures)
         (tmp / "report.md").write_text(text)
         (tmp / "report.html").write_text(report_html(text, f"Study {study}"))
         (tmp / "members.csv").write_text(members_csv(infos))

@@ -154,3 +154,81 @@ def test_face_plane_and_tetrahedral_cell_search_give_the_same_impacts(serial, tm
     _run(run)
     assert "cellLocator: inside test cellTets" in (run / "CFD/log.couplingFoam").read_text()
     _same_table(serial, run, rtol=1e-12)
+
+
+def _render(run: Path, out: Path, *extra: str) -> dict:
+    proc = subprocess.run([sys.executable, "-m", "contraction.cli", "render", str(run), "--out", str(out), *extra],
+                          capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert proc.returncode == 0, proc.stderr + proc.stdout
+    return json.loads((out / "views.json").read_text())
+
+
+def _along(mesh) -> np.ndarray:
+    """Points along every line segment of a track mesh (10 per segment) and its vertices."""
+    pts = mesh.points
+    lines = mesh.cells_dict.get("line", np.zeros((0, 2), int))
+    f = np.linspace(0.0, 1.0, 10)[None, :, None]
+    return np.vstack([pts, (pts[lines[:, 0], None, :] * (1 - f) + pts[lines[:, 1], None, :] * f).reshape(-1, 3)])
+
+
+def _near(pixels: np.ndarray, shape: tuple[int, int], radius: int) -> np.ndarray:
+    """Boolean picture: within `radius` pixels of any of `pixels` (column, row)."""
+    from scipy.ndimage import binary_dilation
+    mask = np.zeros(shape, bool)
+    c, r = np.round(pixels).astype(int).T
+    ok = (c >= 0) & (c < shape[1]) & (r >= 0) & (r < shape[0])
+    mask[r[ok], c[ok]] = True
+    return binary_dilation(mask, iterations=radius)
+
+
+def test_render_draws_the_three_views_with_the_particles_where_they_are(serial, tmp_path):
+    # `contraction render` on the tiny member: three PNGs of the configured size with many colours; against the
+    # same views without particles, the pictures differ exactly where the tracks and contact points project to
+    # (through the recorded parallel cameras), and the first-contact points carry their layer's colour
+    import meshio
+    from matplotlib.image import imread
+
+    from contraction.pictures import Camera, LAYER_NAMES, VIEWS, project
+
+    config = _render(serial, tmp_path / "with")
+    _render(serial, tmp_path / "bare", "--no-particles")
+    assert (tmp_path / "with/views.py").is_file() and "CONFIG = json.loads" in (tmp_path / "with/views.py").read_text()
+    layer_rgb = np.array([[255, 0, 255], [0, 217, 255]])                  # layers I and J (contraction_views.py)
+    width, height = config["image_size"]
+    legend_from = {"flow": 0.68, "wall": 0.84, "erosion": 0.78}          # colour bars and legends: right of this
+    tracks = _along(meshio.read(tmp_path / "with/tracks.vtu"))
+    contacts = {"wall": meshio.read(tmp_path / "with/contacts_rz.vtu").points,
+                "erosion": meshio.read(tmp_path / "with/contacts.vtu").points}
+    assert len(contacts["wall"]) >= 5
+    for view in VIEWS:
+        img = (imread(tmp_path / "with" / f"{view}.png")[..., :3] * 255).round().astype(int)
+        bare = (imread(tmp_path / "bare" / f"{view}.png")[..., :3] * 255).round().astype(int)
+        assert img.shape == bare.shape == (height, width, 3), view
+        assert len(np.unique(img.reshape(-1, 3), axis=0)) >= 64, f"{view}: too few colours"
+        cam = config["cameras"][view]
+        camera = Camera(tuple(cam["focal"]), tuple(cam["right"]), tuple(cam["up"]), cam["parallel_scale"],
+                        tuple(cam["size"]))
+        drawn = tracks if view != "erosion" else contacts["erosion"]
+        if view == "wall":
+            drawn = np.vstack([tracks, contacts["wall"]])
+        px = project(camera, drawn)
+        inside = (px[:, 0] > 5) & (px[:, 0] < legend_from[view] * width) & (px[:, 1] > 45) & (px[:, 1] < height - 5)
+        assert inside.sum() >= min(20, len(drawn)), f"{view}: the particles project outside the picture"
+        differs = np.abs(img - bare).sum(axis=2) > 30
+        c, r = np.round(px[inside]).astype(int).T
+        changed = np.array([differs[y - 1:y + 2, x - 1:x + 2].any() for x, y in zip(c, r)])
+        assert changed.mean() > 0.9, f"{view}: only {changed.mean():.0%} of the particle positions are drawn"
+        left = np.zeros_like(differs)
+        left[:, : int(legend_from[view] * width)] = True
+        stray = differs & left & ~_near(px, differs.shape, 6)
+        assert stray.sum() <= 0.002 * left.sum(), f"{view}: {stray.sum()} pixels changed away from the particles"
+        if view in contacts:
+            cp = project(camera, contacts[view])
+            for x, y in np.round(cp).astype(int):
+                if 5 < x < legend_from[view] * width and 45 < y < height - 5:
+                    window = img[y - 2:y + 3, x - 2:x + 3].reshape(-1, 1, 3)
+                    assert (np.abs(window - layer_rgb[None]).sum(axis=2) < 60).any(), f"{view}: contact at {x},{y}"
+        # without particles there is no layer colour anywhere left of the legends
+        plain = bare[:, : int(legend_from[view] * width)].reshape(-1, 1, 3)
+        assert not (np.abs(plain - layer_rgb[None]).sum(axis=2) < 60).any(), view
+    assert set(LAYER_NAMES) >= {2, 3}

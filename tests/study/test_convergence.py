@@ -89,3 +89,21 @@ def test_bad_input_is_one_line(tmp_path, extra, words):
     err = r.stderr.strip().splitlines()
     assert len(err) == 1 and all(w in err[0] for w in words), r.stderr
     assert not (tmp_path / "conv").exists()
+
+
+def test_each_level_shows_the_wall_edge_with_its_mesh(tiny_convergence):
+    # view 2 of `contraction render` for each level's member, in convergence.md; the finer levels draw more mesh
+    # edges into the same camera, so their pictures differ from each other
+    import numpy as np
+    from matplotlib.image import imread
+
+    out, _ = tiny_convergence
+    md = (out / "convergence.md").read_text()
+    pictures = []
+    for k in range(3):
+        png = out / "pictures" / f"L{k}" / "wall.png"
+        assert f"![L{k}](pictures/L{k}/wall.png)" in md
+        img = imread(png)[..., :3]
+        assert len(np.unique((img.reshape(-1, 3) * 255).astype(int), axis=0)) >= 64
+        pictures.append(img)
+    assert all(np.abs(a - b).mean() > 1e-3 for a, b in zip(pictures, pictures[1:]))

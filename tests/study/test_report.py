@@ -103,6 +103,16 @@ def test_report_sections(tiny_study):
         assert {"depth_paper_um_mean", "depth_paper_um_ci_lo", "depth_paper_um_ci_hi"} <= set(prof.columns)
     assert "<table>" in html and "<h2>" in html and "|---|" not in html
 
+    # the three views of one member per group (contraction render), embedded, with the ParaView script
+    pictures = _section(md, "Pictures")
+    assert "Not rendered" not in pictures
+    for m in (GOOD, BAD):
+        for view in ("flow", "wall", "erosion"):
+            png = rep / "pictures" / m / f"{view}.png"
+            assert png.stat().st_size > 10_000, png
+            assert f"(pictures/{m}/{view}.png)" in pictures and f'src="pictures/{m}/{view}.png"' in html
+        assert (rep / "pictures" / m / "views.py").is_file()
+
 
 def test_failed_report_keeps_the_previous_one(tiny_study, tmp_path):
     runs = tmp_path / "runs"
