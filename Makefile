@@ -22,6 +22,7 @@ SUBMIT     ?=
 TIME       ?= 04:00:00
 PARTITION  ?=
 LAUNCHER   ?= srun
+SRUN_MPI   ?= pmix
 # make demo: the embedded default study (2.5 m/s, crosslinked, 3 repeats, coarse, release 30 mm upstream, 0.06 s
 # of coupled run: all impacts on the 0-5.5 mm sample and ~90 % of all reducing-wall impacts)
 DEMO_SET   := release.distance=0.03 dem.end_time=0.06
@@ -41,7 +42,7 @@ _SAFE := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J
          0 1 2 3 4 5 6 7 8 9 . , _ - + = / : @ %
 _drop = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
 _left = $(strip $(call _drop,$(1),$(_SAFE)))
-WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER \
+WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER SRUN_MPI \
              DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO
 LIST_VARS := SET PYTEST_ARGS BENCH_ARGS SCALING_ARGS
 $(foreach v,$(WORD_VARS),$(if $(or $(call _left,$($(v))),$(word 2,$($(v)))),$(error make: $(v)='$($(v))': \
@@ -63,7 +64,8 @@ help:
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
 	@echo "make report STUDY=..       aggregate the finished members into $(RUNS)/STUDY/report/"
-	@echo "make slurm STUDY=.. [SUBMIT=1 NP=.. TIME=.. PARTITION=.. LAUNCHER=srun|mpirun] (+ the sweep's parameters)"
+	@echo "make slurm STUDY=.. [SUBMIT=1 NP=.. TIME=.. PARTITION=.. LAUNCHER=srun|mpirun SRUN_MPI=pmix|pmi2|site]"
+	@echo "                           (+ the sweep's parameters; the array covers the members not finished yet)"
 	@echo "                           render the study and write (submit) its SLURM job array + dependent report job"
 	@echo "make test [K=expr]         all tests (or a pytest -k subset)"
 	@echo "make validate              slower validation runs (medium mesh)"
@@ -105,6 +107,7 @@ report: need-study setup
 slurm: need-study setup
 	$(CONTRACTION) sweep $(SWEEP_ARGS) --render-only
 	$(CONTRACTION) slurm --study $(STUDY) --runs-dir $(RUNS) --np $(NP) --time $(TIME) --launcher $(LAUNCHER) \
+		--srun-mpi $(SRUN_MPI) \
 		$(if $(PARTITION),--partition $(PARTITION)) $(if $(SUBMIT),--submit)
 
 # the study runs first; the report of whatever finished is made even when a member failed (the exit status

@@ -29,11 +29,12 @@ as_root() {
 # ---------------------------------------------------------------- 1. Debian packages
 # the gmsh wheel's libgmsh links GLU/X11/Xft/Xcursor/Xinerama (named here, not left to openfoam's recommends);
 # e2fsprogs brings chattr, with which the reliability tests make a folder unwritable even for root;
-# paraview (pvbatch) renders `contraction render`'s pictures headless under Xvfb (xvfb-run needs xauth)
+# paraview (pvbatch) renders `contraction render`'s pictures headless under Xvfb (xvfb-run needs xauth);
+# SLURM and munge run the private single-node cluster of scripts/local-slurm (the tests submit to it)
 PACKAGES=(openfoam libopenfoam liggghts libliggghts-dev openmpi-bin libopenmpi-dev
           g++ make flex bzip2 xz-utils dpkg-dev
           libglu1-mesa libgl1 libxcursor1 libxft2 libxinerama1 libgomp1 e2fsprogs
-          paraview xvfb xauth)
+          paraview xvfb xauth slurmctld slurmd slurm-client munge)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -47,8 +48,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
     say "Debian packages present (${#PACKAGES[@]} checked)"
 fi
-for exe in simpleFoam gmshToFoam checkMesh decomposePar reconstructPar mpirun liggghts pvbatch xvfb-run; do
-    command -v "$exe" >/dev/null 2>&1 || fail "'$exe' not found on PATH after installing the packages"
+for exe in simpleFoam gmshToFoam checkMesh decomposePar reconstructPar mpirun liggghts pvbatch xvfb-run \
+           sbatch slurmctld slurmd munged; do
+    PATH="$PATH:/usr/sbin:/sbin" command -v "$exe" >/dev/null 2>&1 \
+        || fail "'$exe' not found on PATH after installing the packages"
 done
 
 # ---------------------------------------------------------------- 2. OpenFOAM development prefix

@@ -58,7 +58,7 @@ def add_study_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "slurm", help="write (and with --submit submit) SLURM batch scripts for a rendered study",
         description="Write RUNS_DIR/NAME/slurm/: members.txt (one member folder a line), members.sbatch (a job "
-        "array over the members, each `contraction member` with its MPI ranks), report.sbatch (the aggregation, "
+        "array over the members not finished yet, each `contraction member` with its MPI ranks), report.sbatch (the aggregation, "
         "dependent on the array: afterany) and submit.sh. Render the study first: contraction sweep ... "
         "--render-only.")
     _study_args(p)
@@ -68,6 +68,9 @@ def add_study_commands(sub: argparse._SubParsersAction) -> None:
                    help="time limit of the report job (default 00:30:00)")
     p.add_argument("--partition", default=None, metavar="P", help="SLURM partition (default: the cluster's)")
     p.add_argument("--launcher", default="srun", help="MPI launcher of the members' ranks: srun (default) | mpirun")
+    p.add_argument("--srun-mpi", default="pmix",
+                   help="srun's --mpi plugin for the srun launcher: pmix (default; Debian's Open MPI), pmi2, or "
+                        "site (no --mpi: the cluster's MpiDefault)")
     p.add_argument("--max-parallel", type=int, default=0, metavar="N",
                    help="at most N array tasks at once (default 0: no limit)")
     p.add_argument("--submit", action="store_true", help="submit with sbatch (array, then the dependent report)")
@@ -129,7 +132,7 @@ def run_study_command(args: argparse.Namespace) -> int:
             from .slurm import slurm_command
             return slurm_command(args.runs_dir, args.study, np=args.np, time_limit=args.time,
                                  report_time=args.report_time, partition=args.partition, launcher=args.launcher,
-                                 max_parallel=args.max_parallel, submit=args.submit)
+                                 max_parallel=args.max_parallel, submit=args.submit, srun_mpi=args.srun_mpi)
     except (StudyError, CaseError) as exc:
         print(f"contraction: error: {exc}", file=sys.stderr)
         return 2

@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -92,7 +93,7 @@ def test_srun_launcher_maps_mpirun(slurm_study, tmp_path):
     env = dict(os.environ, PATH=f"{tmp_path / 'bin'}:{os.environ['PATH']}", SLURM_JOB_NUM_NODES="1")
     r = subprocess.run([str(study_dir / "slurm" / "bin" / "mpirun"), "-np", "4", "--oversubscribe",
                         "--allow-run-as-root", "couplingFoam", "-parallel"], capture_output=True, text=True, env=env)
-    assert r.stdout.strip() == "srun --ntasks=4 --nodes=1-1 --cpus-per-task=1 couplingFoam -parallel"
+    assert r.stdout.strip() == "srun --ntasks=4 --nodes=1-1 --cpus-per-task=1 --mpi=pmix couplingFoam -parallel"
     assert "export PATH=" in (study_dir / "slurm" / "members.sbatch").read_text()
 
 
@@ -105,8 +106,9 @@ def test_mpirun_launcher_and_submit_without_sbatch(slurm_study):
     assert "export PATH=" not in sbatch and not (study_dir / "slurm" / "bin" / "mpirun").exists()
     assert re.search(r"^#SBATCH --ntasks=2$", sbatch, re.M)
     before = sorted(p.name for p in (study_dir / "slurm").iterdir())
-    r = contraction("slurm", "--study", "cluster", "--runs-dir", runs, "--submit")
-    if r.returncode == 0:
-        pytest.fail("sbatch is installed on this machine: the missing-sbatch path cannot be checked")
+    # a machine without SLURM: only the virtual environment on PATH
+    r = subprocess.run([sys.executable, "-m", "contraction.cli", "slurm", "--study", "cluster", "--runs-dir",
+                        str(runs), "--submit"], capture_output=True, text=True, cwd=ROOT, stdin=subprocess.DEVNULL,
+                       env=dict(os.environ, PATH=str(Path(sys.executable).parent)))
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "sbatch not found" in r.stderr
     assert sorted(p.name for p in (study_dir / "slurm").iterdir()) == before
