@@ -32,11 +32,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from contraction.caseconfig import load_case  # noqa: E402
-from contraction.coupled import prepare_coupled, run_coupled  # noqa: E402
-from contraction.dem import render_dem  # noqa: E402
-from contraction.flowcase import prepare_flow, solve_flow  # noqa: E402
-from contraction.foamrun import foam_env, run_foam  # noqa: E402
+from contraction.config.caseconfig import load_case  # noqa: E402
+from contraction.steps.coupled import prepare_coupled, run_coupled  # noqa: E402
+from contraction.steps.dem import render_dem  # noqa: E402
+from contraction.steps.flowcase import prepare_flow, solve_flow  # noqa: E402
+from contraction.steps.foamrun import foam_env, run_foam  # noqa: E402
 
 from benchlib import lattice_particles, pressure_iterations, rotated, timed  # noqa: E402
 

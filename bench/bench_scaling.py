@@ -37,12 +37,12 @@ from collections.abc import Callable
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from contraction.caseconfig import Case, load_case  # noqa: E402
-from contraction.coupled import prepare_coupled, run_coupled  # noqa: E402
-from contraction.dem import render_dem  # noqa: E402
-from contraction.flowcase import flow_template_values, prepare_flow, solve_flow  # noqa: E402
-from contraction.foamrun import foam_env, mpirun_prefix, run_foam, solver_iterations  # noqa: E402
-from contraction.render import FOAM_TEMPLATES, render_tree  # noqa: E402
+from contraction.config.caseconfig import Case, load_case  # noqa: E402
+from contraction.steps.coupled import prepare_coupled, run_coupled  # noqa: E402
+from contraction.steps.dem import render_dem  # noqa: E402
+from contraction.steps.flowcase import flow_template_values, prepare_flow, solve_flow  # noqa: E402
+from contraction.steps.foamrun import foam_env, mpirun_prefix, run_foam, solver_iterations  # noqa: E402
+from contraction.casegen.render import FOAM_TEMPLATES, render_tree  # noqa: E402
 
 from benchlib import lattice_particles, median, rotated, timed  # noqa: E402
 

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
-from contraction.dem import Particle
-from contraction.foamrun import solver_iterations
-from contraction.inlet_profile import laminar_newtonian
+from contraction.steps.dem import Particle
+from contraction.steps.foamrun import solver_iterations
+from contraction.casegen.inlet_profile import laminar_newtonian
 
 
 def lattice_particles(n: int, D1: float, d: float, z0: float, U: float) -> list[Particle]:

@@ -7,7 +7,7 @@
 # Views: "flow" (axial slice coloured by |U|, particle tracks by speed), "wall" (the reducing wall's inner edge with
 # the mesh edges, the tracks and the first-contact points), "erosion" (the reducing wall from upstream, coloured by
 # erosion depth, the sample region outlined). Everything is drawn with parallel projection from the cameras below,
-# so a world point lands on a known pixel (scripts/contraction/pictures.py: project). Tracks and contact points are
+# so a world point lands on a known pixel (scripts/contraction/views/pictures.py: project). Tracks and contact points are
 # folded onto the meridional plane: a particle is drawn at its radius above the axis.
 import json
 import os

@@ -20,12 +20,13 @@ import json
 import sys
 from pathlib import Path
 
-from .caseconfig import CaseError, load_case
-from .dem import DemError
-from .foamrun import FoamError
-from .pictures import VIEWS
-from .render import TemplateError
-from .study_cli import COMMANDS as STUDY_COMMANDS, add_study_commands, run_study_command
+from .casegen.render import TemplateError
+from .config.caseconfig import CaseError, load_case
+from .steps.dem import DemError
+from .steps.foamrun import FoamError
+from .studies.study_cli import COMMANDS as STUDY_COMMANDS
+from .studies.study_cli import add_study_commands, run_study_command
+from .views.pictures import VIEWS
 
 
 def _add_case_args(p: argparse.ArgumentParser) -> None:
@@ -75,7 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=None, help="output folder (default RUN_DIR/render)")
     p.add_argument("--depth-model", default="paper",
                    help="erosion model whose depth colours the erosion view (default paper; any of the run's "
-                        "analysis models: paper, finnie, oka, dnv, ahlert)")
+                        "analysis models: paper, finnie, oka, dnv, ecrc)")
     p.add_argument("--no-particles", action="store_true", help="draw the flow, mesh and wall only")
     p = sub.add_parser("clean", help="remove what the toolkit wrote into a member directory (Allclean)",
                        description="Removes the member's outputs (flow/, DEM/, CFD/, analysis/, logs, markers, "
@@ -103,7 +104,7 @@ def _command(args) -> int:
     if args.command in STUDY_COMMANDS:
         return run_study_command(args)
     if args.command == "clean":
-        from .member import CleanError, clean_member
+        from .steps.member import CleanError, clean_member
         try:
             removed, kept = clean_member(args.run_dir)
         except (CleanError, OSError) as exc:
@@ -113,7 +114,7 @@ def _command(args) -> int:
               + (f"; kept {len(kept)} the toolkit did not write: {', '.join(kept)}" if kept else ""))
         return 0
     if args.command == "render":
-        from .pictures import RenderError, render_member
+        from .views.pictures import RenderError, render_member
         try:
             s = render_member(args.run_dir, [v for v in args.views.split(",") if v], args.out, args.depth_model,
                               with_particles=not args.no_particles)
@@ -124,7 +125,7 @@ def _command(args) -> int:
               f"{s['contacts']} first contacts; {s['wall_time_s']:.1f} s)")
         return 0
     if args.command == "member":
-        from .member import StepError, run_member
+        from .steps.member import StepError, run_member
         try:
             run_member(args.run_dir, args.np, args.until)
         except (CaseError, StepError) as exc:
@@ -138,19 +139,19 @@ def _command(args) -> int:
         case = load_case(args.case, overrides)
         target = getattr(args, "run_dir", None) or getattr(args, "out", None)
         if target is not None and args.command in ("flow", "dem"):
-            from .foamrun import foam_path_problem
+            from .steps.foamrun import foam_path_problem
             if foam_path_problem(target):
                 raise CaseError(f"--run-dir: {foam_path_problem(target)}")
         if args.command == "check":
             print(json.dumps(case.to_dict(), indent=2))
         elif args.command == "mesh":
-            from .mesh import build_contraction
-            from .wall_stl import write_wall_stls
+            from .casegen.mesh import build_contraction
+            from .casegen.wall_stl import write_wall_stls
             info = build_contraction(case.geometry, case.mesh, args.out / "contraction.msh")
             tris = write_wall_stls(case.geometry, case.stl, args.out)
             print(f"mesh: {info['cells']} hexahedra -> {args.out / 'contraction.msh'}; STL triangles {tris}")
         elif args.command == "flow":
-            from .flowcase import run_flow_case
+            from .steps.flowcase import run_flow_case
             s = run_flow_case(case, args.run_dir, force=args.force)
             print(f"flow: {s['cells']} cells, {s['iterations']} iterations ({s['convergence']}), "
                   f"{s['wall_time_total_s']:.0f} s; "
@@ -158,7 +159,7 @@ def _command(args) -> int:
                   f"Pa/m ({100 * s['dpdz_upstream_error']:+.2f} % vs theory); summary: "
                   f"{args.run_dir / 'flow/flow-summary.json'}")
         elif args.command == "dem":
-            from .dem import run_dem_case
+            from .steps.dem import run_dem_case
             s = run_dem_case(case, args.run_dir)
             print(f"dem: {s['particles']} particles, {s['steps']} steps on {s['np']} rank(s), "
                   f"{s['wall_time_s']:.1f} s; rows {s['rows']}; tables: {args.run_dir / 'DEM/post'}")

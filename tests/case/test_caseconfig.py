@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from contraction.caseconfig import CaseError, MESH_PRESETS, load_case, parse_case
-from contraction.flow_analysis import developed_gradient
+from contraction.config.caseconfig import CaseError, MESH_PRESETS, load_case, parse_case
+from contraction.steps.flow_analysis import developed_gradient
 from tests.conftest import run_contraction
 
 BAD = [

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from contraction.gci import grid_convergence
+from contraction.studies.gci import grid_convergence
 
 
 def test_celik_table_1():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from contraction.foamrun import COUPLING_PLATFORM
+from contraction.steps.foamrun import COUPLING_PLATFORM
 
 
 @pytest.fixture(autouse=True)

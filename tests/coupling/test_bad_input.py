@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from contraction.foamrun import FoamError, run_foam
-from contraction.settling import SettlingSpec, prepare_settling
+from contraction.steps.foamrun import FoamError, run_foam
+from contraction.validation.settling import SettlingSpec, prepare_settling
 
 pytestmark = pytest.mark.openfoam
 

@@ -17,8 +17,8 @@ import pandas as pd
 import pytest
 import tomli_w
 
-from contraction.caseconfig import apply_overrides
-from contraction.foamrun import run_foam, solver_iterations
+from contraction.config.caseconfig import apply_overrides
+from contraction.steps.foamrun import run_foam, solver_iterations
 from tests.conftest import DEFAULT_CASE
 
 pytestmark = pytest.mark.openfoam
@@ -188,7 +188,7 @@ def test_render_draws_the_three_views_with_the_particles_where_they_are(serial, 
     import meshio
     from matplotlib.image import imread
 
-    from contraction.pictures import Camera, LAYER_NAMES, VIEWS, project
+    from contraction.views.pictures import Camera, LAYER_NAMES, VIEWS, project
 
     config = _render(serial, tmp_path / "with")
     _render(serial, tmp_path / "bare", "--no-particles")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.packed_bed import PackedBedSpec, run_packed_bed
+from contraction.validation.packed_bed import PackedBedSpec, run_packed_bed
 
 pytestmark = pytest.mark.openfoam
 

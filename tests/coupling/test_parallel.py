@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from contraction.settling import SettlingSpec, approach_curve, run_settling
+from contraction.validation.settling import SettlingSpec, approach_curve, run_settling
 
 pytestmark = [pytest.mark.openfoam, pytest.mark.mpi]
 

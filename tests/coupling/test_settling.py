@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.settling import SettlingSpec, approach_curve, run_settling
+from contraction.validation.settling import SettlingSpec, approach_curve, run_settling
 
 pytestmark = pytest.mark.openfoam
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from contraction.fixed_particle import FixedParticleSpec, run_fixed_particle, with_cell
+from contraction.validation.fixed_particle import FixedParticleSpec, run_fixed_particle, with_cell
 
 pytestmark = pytest.mark.openfoam
 
@@ -48,6 +48,6 @@ def test_cell_bound_deposit_changes_the_drag_with_the_mesh(tmp_path):
 
 @pytest.mark.parametrize("model", ["gaussian", "diffused"])
 def test_bad_bandwidth_stops_before_the_first_step(tmp_path, model):
-    from contraction.foamrun import FoamError
+    from contraction.steps.foamrun import FoamError
     with pytest.raises(FoamError, match="bandwidth"):
         run_fixed_particle(FixedParticleSpec(void_fraction=model, averaging_width=0.0), tmp_path / "zero")

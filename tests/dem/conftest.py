@@ -7,8 +7,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from contraction.caseconfig import Case, load_case
-from contraction.dem import Particle, find_dem_driver, render_dem, run_driver
+from contraction.config.caseconfig import Case, load_case
+from contraction.steps.dem import Particle, find_dem_driver, render_dem, run_driver
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_CASE = ROOT / "cases" / "contraction" / "case.toml"
@@ -22,7 +22,7 @@ RELEASE_SET = ["release.distance=0.025", "release.speed=2.5", "dem.gravity=[0.0,
 @pytest.fixture(scope="session")
 def dem_driver() -> Path:
     """Fail (not skip) when the driver is not built: `make setup` builds coupling/."""
-    from contraction.dem import DemError
+    from contraction.steps.dem import DemError
     try:
         return find_dem_driver()
     except DemError as exc:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.dem import binary_collisions
+from contraction.steps.dem import binary_collisions
 
 from .conftest import case_with, run_particles
 

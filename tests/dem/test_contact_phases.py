@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from contraction.dem import Particle, single_impact
+from contraction.steps.dem import Particle, single_impact
 from erosion_post.contacts import classify_contacts, contact_scales
 
 from .conftest import case_with, run_particles

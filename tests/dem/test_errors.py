@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from contraction.caseconfig import CaseError
+from contraction.config.caseconfig import CaseError
 
 from ..conftest import run_contraction
 from .conftest import DEFAULT_CASE, case_with
@@ -63,7 +63,7 @@ def test_driver_bad_arguments(dem_driver, tmp_path, args, text):
 
 
 def test_driver_bad_recorder_settings(dem_driver, tmp_path):
-    from contraction.dem import render_dem
+    from contraction.steps.dem import render_dem
     render_dem(case_with("release.n_per_layer=6", "release.n_spread=0"), tmp_path)
     (tmp_path / "DEM" / "bad.txt").write_text("snapshotEvery 10\ncolour blue\n")
     proc = _driver(dem_driver, tmp_path / "DEM", "-in", "in.dem", "-steps", "10", "-recorders", "bad.txt")
@@ -77,7 +77,7 @@ def test_driver_bad_recorder_settings(dem_driver, tmp_path):
 
 
 def test_missing_stl_is_named(dem_driver, tmp_path):
-    from contraction.dem import DemError, render_dem, run_driver
+    from contraction.steps.dem import DemError, render_dem, run_driver
     render_dem(case_with("release.n_per_layer=6", "release.n_spread=0"), tmp_path)
     (tmp_path / "DEM" / "meshes" / "reducingWall.stl").unlink()
     with pytest.raises(DemError) as exc:

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from contraction.dem import layer_planes, release_layers
+from contraction.steps.dem import layer_planes, release_layers
 
 from .conftest import ROOT, RELEASE_SET, case_with, run_particles, run_release
 
@@ -114,9 +114,9 @@ def test_continuous_feed_hits_the_target_as_layer_f(tmp_path, dem_driver):
 
 
 def test_arrival_factor_sets_the_run_length_from_the_slowest_particle():
-    from contraction.caseconfig import CaseError, load_case
-    from contraction.dem import run_steps
-    from contraction.inlet_profile import laminar_newtonian
+    from contraction.config.caseconfig import CaseError, load_case
+    from contraction.steps.dem import run_steps
+    from contraction.casegen.inlet_profile import laminar_newtonian
 
     case_file = ROOT / "cases/contraction/case.toml"
     base = ["flow.inlet_velocity=1.5", "release.distance=0.3"]
@@ -142,7 +142,7 @@ def test_a_release_without_layer_I_particles_runs(tmp_path, dem_driver):
     """LIGGGHTS stops at every init (a run's set-up, a restart write) unless the smallest atom type in use is 1.
     The walls hold type 1, so a run whose layer-I particles have all left the domain (or never were) goes on:
     here a layer-J particle alone, launched at the reducing wall."""
-    from contraction.dem import LAYER_TYPES, WALL_TYPE, Particle
+    from contraction.steps.dem import LAYER_TYPES, WALL_TYPE, Particle
 
     assert WALL_TYPE == 1 and min(LAYER_TYPES.values()) > WALL_TYPE
     case = case_with(*RELEASE_SET)

@@ -13,9 +13,9 @@ import math
 import numpy as np
 import pytest
 
-from contraction.dem import single_impact
-from contraction.demconfig import hertz_contact_time
-from contraction.wall_stl import wall_surfaces
+from contraction.steps.dem import single_impact
+from contraction.config.demconfig import hertz_contact_time
+from contraction.casegen.wall_stl import wall_surfaces
 
 from .conftest import case_with, run_particles
 

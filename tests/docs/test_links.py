@@ -1,6 +1,6 @@
 """The documents a clone ships refer only to what it contains: every relative Markdown link of README.md, docs/ and
 erosion-post/README.md resolves, and so does every repository path they quote in backticks (`docs/model.md`,
-`scripts/contraction/foamrun.py`); none points outside the repository."""
+`scripts/contraction/steps/foamrun.py`); none points outside the repository."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from contraction.foamrun import solver_iterations
+from contraction.steps.foamrun import solver_iterations
 from tests.conftest import require, run_contraction
 
 pytestmark = pytest.mark.openfoam

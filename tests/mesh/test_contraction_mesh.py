@@ -8,12 +8,12 @@ import re
 
 import pytest
 
-from contraction.caseconfig import load_case
-from contraction.flowcase import convert_mesh
-from contraction.mesh import build_contraction
-from contraction.polymesh import patch_areas, read_boundary
-from contraction.render import FOAM_TEMPLATES, render_tree
-from contraction.flowcase import flow_template_values
+from contraction.config.caseconfig import load_case
+from contraction.steps.flowcase import convert_mesh
+from contraction.casegen.mesh import build_contraction
+from contraction.casegen.polymesh import patch_areas, read_boundary
+from contraction.casegen.render import FOAM_TEMPLATES, render_tree
+from contraction.steps.flowcase import flow_template_values
 from tests.conftest import SHIPPED_CASE, require
 
 pytestmark = pytest.mark.openfoam

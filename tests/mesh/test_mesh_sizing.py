@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from contraction.mesh_sizing import Spacing, graded_cells
+from contraction.config.mesh_sizing import Spacing, graded_cells
 
 
 @pytest.mark.parametrize("length,first,last,growth,largest", [

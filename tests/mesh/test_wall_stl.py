@@ -8,8 +8,8 @@ import meshio
 import numpy as np
 import pytest
 
-from contraction.caseconfig import load_case
-from contraction.wall_stl import triangle_normals_areas, write_wall_stls
+from contraction.config.caseconfig import load_case
+from contraction.casegen.wall_stl import triangle_normals_areas, write_wall_stls
 
 
 @pytest.fixture(scope="module")

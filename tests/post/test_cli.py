@@ -198,8 +198,27 @@ def test_unknown_model_lists_allowed(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["analyze", str(run), "--models", "paper,bitter"])
     assert exc.value.code != 0
-    assert "unknown erosion model 'bitter'; allowed: paper, finnie, oka, dnv, ahlert" in capsys.readouterr().err
+    assert "unknown erosion model 'bitter'; allowed: paper, finnie, oka, dnv, ecrc" in capsys.readouterr().err
     assert _outputs(run) == []
+
+
+def test_old_model_name_ahlert_names_ecrc(tmp_path, capsys):
+    run = _run(tmp_path)
+    with pytest.raises(SystemExit) as exc:
+        main(["analyze", str(run), "--models", "paper,ahlert"])
+    assert exc.value.code != 0
+    last = capsys.readouterr().err.strip().splitlines()[-1]  # argparse: usage lines, then the one error line
+    assert last.endswith("unknown erosion model 'ahlert'; allowed: paper, finnie, oka, dnv, ecrc; the E/CRC model "
+                         "(Zhang et al. 2007) formerly named 'ahlert' is now named 'ecrc'"), last
+    assert _outputs(run) == []
+
+
+def test_ecrc_depth_columns(tmp_path):
+    run = _run(tmp_path)
+    assert main(["analyze", str(run), "--quiet", "--models", "paper,ecrc"]) == 0
+    header = (run / "analysis" / "profile.csv").read_text().splitlines()[0].split(",")
+    assert "depth_ecrc_um" in header and "depth_paper_um" in header
+    assert not [c for c in header if "ahlert" in c]
 
 
 def test_help_on_each_command(capsys):

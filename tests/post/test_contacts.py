@@ -22,10 +22,10 @@ def _rows(*specs):
 
 
 def test_hertz_time_agrees_with_the_case_files():
-    from contraction.caseconfig import load_case
+    from contraction.config.caseconfig import load_case
     from tests.conftest import SHIPPED_CASE
     spec = load_case(SHIPPED_CASE).dem
-    from contraction.demconfig import hertz_contact_time
+    from contraction.config.demconfig import hertz_contact_time
     m, p = spec.materials, spec.particles
     scales = contact_scales(p.d, p.rho, m.E_p, m.nu_p, m.E_w, m.nu_w, None)
     for v in (0.05, 0.5, 2.0):

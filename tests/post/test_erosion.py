@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 
 from erosion_post.erosion import MODEL_NAMES, ErosionContext, WallMaterial, get_model
+from erosion_post.erosion.ecrc import EcrcModel
 from erosion_post.erosion.paper import PaperModel
 from erosion_post.errors import InputError
+from erosion_post.params import AnalysisParams
 
 CTX = ErosionContext(particle_diameter=0.65e-3, wall=WallMaterial())
 deg = np.radians
@@ -61,12 +63,35 @@ def test_oka():
     assert m.angle_function(deg(30.0)) == pytest.approx(1.24517, rel=5e-5)
 
 
-def test_ahlert_ecrc():
-    m = get_model("ahlert", CTX)
+def test_ecrc():
+    m = get_model("ecrc", CTX)
+    assert isinstance(m, EcrcModel) and m.name == "ecrc"
+    assert (m.C, m.n, m.Fs, m.brinell) == (2.17e-7, 2.41, 0.2, 285.0)
     # F(0.5 rad) = 2.7 - 2.5275 + 1.36625 - 0.395625 + 0.044375 = 1.1875
     assert m.angle_function(0.5) == pytest.approx(1.1875)
     # ER = 2.17e-7 * 285^-0.59 * 0.2 * 3^2.41 * 1.1875 = 2.17e-7 * 0.035617 * 0.2 * 14.1210 * 1.1875 = 2.59206e-8
     assert m.mass_loss(3.0, 0.5) == pytest.approx(2.59206e-8, rel=1e-4)
+    # Zhang et al. 2007: F = 5.40 t - 10.11 t^2 + 10.93 t^3 - 6.33 t^4 + 1.42 t^5 ;
+    # F(pi/2) = 8.48230 - 24.94543 + 42.36233 - 38.53747 + 13.57962 = 0.94135
+    t = np.linspace(0.0, np.pi / 2, 31)
+    assert m.angle_function(t) == pytest.approx(5.40 * t - 10.11 * t**2 + 10.93 * t**3 - 6.33 * t**4 + 1.42 * t**5)
+    assert m.angle_function(np.pi / 2) == pytest.approx(0.94135, rel=1e-5)
+    # the sharpness factor of the context replaces the default 0.2
+    sharp = get_model("ecrc", ErosionContext(particle_diameter=0.65e-3, sharpness=1.0))
+    assert sharp.mass_loss(3.0, 0.5) == pytest.approx(5 * m.mass_loss(3.0, 0.5))
+
+
+def test_old_name_ahlert_says_ecrc():
+    assert "ahlert" not in MODEL_NAMES
+    with pytest.raises(InputError) as exc:
+        get_model("ahlert", CTX)
+    message = str(exc.value)
+    assert message.startswith("unknown erosion model 'ahlert'; allowed: paper, finnie, oka, dnv, ecrc")
+    assert "E/CRC" in message and "now named 'ecrc'" in message and "\n" not in message
+    # the analysis parameters (the library entry point behind the CLI) say the same
+    with pytest.raises(InputError, match=r"unknown erosion model 'ahlert'.*now named 'ecrc'"):
+        AnalysisParams(models=("paper", "ahlert"))
+    assert AnalysisParams().models == MODEL_NAMES and "ecrc" in MODEL_NAMES
 
 
 def test_every_model_is_non_negative_and_vectorised():
@@ -77,5 +102,5 @@ def test_every_model_is_non_negative_and_vectorised():
 
 
 def test_registry_unknown_name():
-    with pytest.raises(InputError, match=r"unknown erosion model 'bitter'; allowed: paper, finnie, oka, dnv, ahlert"):
+    with pytest.raises(InputError, match=r"unknown erosion model 'bitter'; allowed: paper, finnie, oka, dnv, ecrc$"):
         get_model("bitter", CTX)

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from contraction.pictures import (IMAGE_SIZE, Camera, choose_tracks, fold_meridional, project, track_mesh,
+from contraction.views.pictures import (IMAGE_SIZE, Camera, choose_tracks, fold_meridional, project, track_mesh,
                                   track_samples, view_cameras)
 
 FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "run_small"

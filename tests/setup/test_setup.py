@@ -9,11 +9,11 @@ import time
 from pathlib import Path
 
 
-from contraction.caseconfig import load_case
-from contraction.flowcase import convert_mesh, flow_template_values
-from contraction.mesh import build_contraction
-from contraction.render import FOAM_TEMPLATES, render_tree
-from contraction.foamrun import foam_env
+from contraction.config.caseconfig import load_case
+from contraction.steps.flowcase import convert_mesh, flow_template_values
+from contraction.casegen.mesh import build_contraction
+from contraction.casegen.render import FOAM_TEMPLATES, render_tree
+from contraction.steps.foamrun import foam_env
 from tests.conftest import ROOT
 
 

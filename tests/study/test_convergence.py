@@ -9,7 +9,7 @@ import json
 import pandas as pd
 import pytest
 
-from contraction.convergence import SCALARS
+from contraction.studies.convergence import SCALARS
 
 from ..conftest import DEFAULT_CASE
 from .conftest import contraction

@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from contraction.caseconfig import load_case
-from contraction.flowcache import ENTRY_FILE, flow_key, take_flow
+from contraction.config.caseconfig import load_case
+from contraction.steps.flowcache import ENTRY_FILE, flow_key, take_flow
 
 from .conftest import BAD, GOOD, read_json
 

@@ -9,7 +9,7 @@ import shutil
 import pandas as pd
 import pytest
 
-from contraction.report import FIGURES
+from contraction.studies.report import FIGURES
 
 from .conftest import BAD, GOOD, STUDY, contraction, read_json
 

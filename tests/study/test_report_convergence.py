@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from contraction.caseconfig import parse_case
-from contraction.report import MemberInfo, convergence_section
-from contraction.study import Member
+from contraction.config.caseconfig import parse_case
+from contraction.studies.report import MemberInfo, convergence_section
+from contraction.studies.study import Member
 
 
 def _summary(**mesh: object) -> dict:

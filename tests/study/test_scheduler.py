@@ -9,7 +9,8 @@ import sys
 import time
 from pathlib import Path
 
-from contraction.study import member_state, run_members, summary_lines
+from contraction.steps.rundir import member_state
+from contraction.studies.study import run_members, summary_lines
 
 FAKE = r'''
 import pathlib, sys, time
@@ -18,6 +19,8 @@ time.sleep(1.0)
 if (d / "fail").exists():
     print(f"contraction: error: step coupled failed: boom (see {d / 'log.coupled'})", file=sys.stderr)
     sys.exit(1)
+(d / "analysis").mkdir(exist_ok=True)
+(d / "analysis" / "summary.json").write_text("{}")
 (d / ".done").mkdir(exist_ok=True)
 (d / ".done" / "member").write_text("done\n")
 '''
@@ -48,7 +51,8 @@ def test_parallel_isolated_resumable(tmp_path):
     assert [r.status for r in results] == ["finished", "failed", "finished", "finished"]
     assert elapsed < 3.5, f"4 one-second members on 4 workers took {elapsed:.1f} s"
     assert results[1].log == str(dirs[1] / "log.coupled") and "boom" in results[1].reason
-    assert member_state(dirs[1]) == "failed" and member_state(dirs[0]) == "finished"
+    assert member_state(dirs[1]).state == "failed" and member_state(dirs[0]).state == "finished"
+    assert member_state(dirs[1]).log == str(dirs[1] / "log.coupled")
     lines = summary_lines("t", results)
     assert "3 finished now, 0 already finished, 1 failed" in lines[0]
     assert any(dirs[1].name in ln and "log.coupled" in ln for ln in lines[1:])
@@ -81,7 +85,7 @@ time.sleep(60)
 DRIVER = r'''
 import sys
 from pathlib import Path
-from contraction.study import run_members
+from contraction.studies.study import run_members
 dirs = [Path(p) for p in sys.argv[2:]]
 results, stopped = run_members(dirs, jobs=1, np=1, progress=False,
                                command=lambda d, np: [sys.executable, sys.argv[1], str(d)])

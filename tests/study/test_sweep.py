@@ -8,7 +8,7 @@ import tomllib
 import pandas as pd
 import pytest
 
-from contraction.caseconfig import parse_case
+from contraction.config.caseconfig import parse_case
 
 from .conftest import BAD, GOOD, STUDY, read_json
 

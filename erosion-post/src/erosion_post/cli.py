@@ -10,7 +10,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from erosion_post import __version__
-from erosion_post.erosion import MODEL_NAMES
+from erosion_post.erosion import MODEL_NAMES, unknown_model_message
 from erosion_post.erosion.base import WallMaterial
 from erosion_post.errors import InputError
 from erosion_post.interference import NORMAL_MODES
@@ -25,7 +25,7 @@ def _models(text: str) -> tuple[str, ...]:
     names = tuple(n.strip() for n in text.split(",") if n.strip())
     unknown = [n for n in names if n not in MODEL_NAMES]
     if unknown:
-        raise argparse.ArgumentTypeError(f"unknown erosion model {unknown[0]!r}; allowed: {', '.join(MODEL_NAMES)}")
+        raise argparse.ArgumentTypeError(unknown_model_message(unknown[0]))
     return names
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from erosion_post.erosion import MODEL_NAMES
+from erosion_post.erosion import MODEL_NAMES, unknown_model_message
 from erosion_post.erosion.base import WallMaterial
 from erosion_post.errors import InputError
 from erosion_post.interference import NORMAL_MODES
@@ -91,6 +91,6 @@ class AnalysisParams:
             raise InputError(f"parameter models is empty; allowed: {', '.join(MODEL_NAMES)}")
         unknown = [m for m in self.models if m not in MODEL_NAMES]
         if unknown:
-            raise InputError(f"unknown erosion model {unknown[0]!r}; allowed: {', '.join(MODEL_NAMES)}")
+            raise InputError(unknown_model_message(unknown[0]))
         if "paper" not in self.models:
             raise InputError("parameter models must include 'paper' (the er_paper column is part of the contract)")

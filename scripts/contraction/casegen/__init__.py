@@ -1,0 +1,1 @@
+"""What a case renders: templates, the gmsh mesh, wall STLs, inlet profiles."""

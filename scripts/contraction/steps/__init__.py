@@ -1,0 +1,1 @@
+"""The member's run directory and the steps run in it."""

@@ -1,0 +1,1 @@
+"""Studies of many members: sweeps, SLURM, reports, mesh convergence."""

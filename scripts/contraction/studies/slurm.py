@@ -1,0 +1,220 @@
+"""SLURM batch scripts for a rendered study: a job array over its members and a dependent report job.
+
+    runs/<study>/slurm/members.txt      the unfinished member directories, one a line (array index k -> line k)
+    runs/<study>/slurm/members.sbatch   #SBATCH --array=1-N, --ntasks=NP: ``contraction member`` of line k
+    runs/<study>/slurm/report.sbatch    ``contraction report`` of the study
+    runs/<study>/slurm/submit.sh        sbatch the array, then the report with --dependency=afterany:<array>
+    runs/<study>/slurm/bin/mpirun       (--launcher srun) the member's MPI launches through srun
+    runs/<study>/slurm/logs/            the jobs' output (%A_%a)
+
+Writing the scripts again (a resubmission) lists only the members not finished by then, so only those run; with
+every member finished the array is left out and submit.sh submits the report alone.
+
+The member pipeline starts its MPI runs (decomposed simpleFoam, couplingFoam + LIGGGHTS) with ``mpirun -np
+N``. With ``--launcher srun`` the array job puts ``slurm/bin`` first on PATH: its ``mpirun`` runs the same
+command with ``srun --ntasks N --mpi=TYPE`` inside the job's allocation (``--srun-mpi``: pmix by default, the
+process-management interface Debian's Open MPI 4 speaks; ``site`` leaves it to the cluster's MpiDefault). With
+``--launcher mpirun`` the site's mpirun is used (Open MPI reads the SLURM allocation).
+"""
+
+from __future__ import annotations
+
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from ..files import atomic_write_text
+from ..steps.rundir import DONE_DIR, MEMBER_DONE, is_finished
+from .study import StudyError, read_study, require_study, study_members
+
+LAUNCHERS = ("srun", "mpirun")
+#: srun --mpi plugins the srun launcher can ask for; "site" passes none (the cluster's MpiDefault)
+SRUN_MPI = ("pmix", "pmi2", "site")
+_TIME = re.compile(r"^(\d+-)?\d{1,3}:[0-5]\d:[0-5]\d$")
+_PARTITION = re.compile(r"^[A-Za-z0-9_.,-]+$")
+ROOT = Path(__file__).resolve().parents[3]
+
+
+def check_time(option: str, text: str) -> str:
+    if not _TIME.match(text or ""):
+        raise StudyError(f"{option} {text!r}: not a time limit; allowed: HH:MM:SS or D-HH:MM:SS, e.g. 04:00:00")
+    return text
+
+
+def _q(path: Path | str) -> str:
+    return shlex.quote(str(path))
+
+
+def srun_shim(srun_mpi: str = "pmix") -> str:
+    """``mpirun [-np N] [open mpi flags] CMD...`` -> ``srun --ntasks N [--mpi=TYPE] CMD...`` (in an allocation)."""
+    mpi = "" if srun_mpi == "site" else f" --mpi={srun_mpi}"
+    return """#!/bin/bash
+# mpirun -> srun inside a SLURM allocation (written by `contraction slurm --launcher srun`).
+# The member pipeline calls `mpirun [--oversubscribe] [--allow-run-as-root] -np N CMD ...`.
+n=""
+while [ $# -gt 0 ]; do
+    case "$1" in
+        -np|-n|--np|-c) n="$2"; shift 2 ;;
+        --oversubscribe|--allow-run-as-root|-oversubscribe) shift ;;
+        *) break ;;
+    esac
+done
+[ -n "$n" ] || n="${SLURM_NTASKS:-1}"
+echo "slurm/bin/mpirun: srun --ntasks=$n@MPI@ $*" >&2
+exec srun --ntasks="$n" --nodes=1-"${SLURM_JOB_NUM_NODES:-1}" --cpus-per-task=1@MPI@ "$@"
+""".replace("@MPI@", mpi)
+
+
+def members_sbatch(study: str, slurm_dir: Path, n_members: int, np: int, time_limit: str, partition: str | None,
+                   launcher: str, max_parallel: int, python: str) -> str:
+    array = f"1-{n_members}" + (f"%{max_parallel}" if max_parallel > 0 else "")
+    lines = [
+        "#!/bin/bash",
+        f"#SBATCH --job-name={study}-members",
+        f"#SBATCH --array={array}",
+        f"#SBATCH --ntasks={np}",
+        "#SBATCH --cpus-per-task=1",
+        f"#SBATCH --time={time_limit}",
+        f"#SBATCH --output={slurm_dir / 'logs'}/member-%A_%a.out",
+    ]
+    if partition:
+        lines.append(f"#SBATCH --partition={partition}")
+    lines += [
+        f"# study {study}: {n_members} member(s), each `contraction member` on {np} MPI rank(s) via {launcher}.",
+        "# A member already finished exits at once; an interrupted one resumes from its last write.",
+        "set -euo pipefail",
+        f"cd {_q(ROOT)}",
+        f"member_dir=$(sed -n \"${{SLURM_ARRAY_TASK_ID}}p\" {_q(slurm_dir / 'members.txt')})",
+        "[ -n \"$member_dir\" ] || { echo \"no member for array index $SLURM_ARRAY_TASK_ID\" >&2; exit 1; }",
+        f"if [ -f \"$member_dir/{DONE_DIR}/{MEMBER_DONE}\" ]; then echo \"$member_dir: finished before\"; exit 0; fi",
+    ]
+    if launcher == "srun":
+        lines.append(f"export PATH={_q(slurm_dir / 'bin')}:\"$PATH\"")
+    lines += [
+        f"exec {_q(python)} -m contraction.cli member --run-dir \"$member_dir\" --np {np}",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def report_sbatch(study: str, slurm_dir: Path, runs_dir: Path, time_limit: str, partition: str | None,
+                  python: str) -> str:
+    lines = [
+        "#!/bin/bash",
+        f"#SBATCH --job-name={study}-report",
+        "#SBATCH --ntasks=1",
+        f"#SBATCH --time={time_limit}",
+        f"#SBATCH --output={slurm_dir / 'logs'}/report-%j.out",
+    ]
+    if partition:
+        lines.append(f"#SBATCH --partition={partition}")
+    lines += [
+        f"# aggregation of study {study}: runs after the member array (afterany), whatever the members' outcome.",
+        "set -euo pipefail",
+        f"cd {_q(ROOT)}",
+        f"exec {_q(python)} -m contraction.cli report --study {shlex.quote(study)} --runs-dir {_q(runs_dir)}",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def submit_sh(study: str, n_members: int) -> str:
+    if n_members == 0:
+        return f"""#!/bin/bash
+# Submit study {study}: every member has finished, so only the report job.
+set -euo pipefail
+cd "$(dirname "$0")"
+command -v sbatch >/dev/null || {{ echo "submit.sh: sbatch not found: run this on the cluster's login node" >&2; exit 1; }}
+mkdir -p logs
+report=$(sbatch --parsable report.sbatch)
+report=${{report%%;*}}
+echo "study {study}: every member finished before; report job $report"
+"""
+    return f"""#!/bin/bash
+# Submit study {study}: the member array ({n_members} tasks), then the report once the array has ended.
+set -euo pipefail
+cd "$(dirname "$0")"
+command -v sbatch >/dev/null || {{ echo "submit.sh: sbatch not found: run this on the cluster's login node" >&2; exit 1; }}
+mkdir -p logs
+array=$(sbatch --parsable members.sbatch)
+array=${{array%%;*}}
+report=$(sbatch --parsable --dependency=afterany:"$array" report.sbatch)
+report=${{report%%;*}}
+echo "study {study}: member array job $array ({n_members} tasks), report job $report (after the array)"
+"""
+
+
+def write_slurm(runs_dir: Path, study: str, *, np: int | None = None, time_limit: str = "04:00:00",
+                report_time: str = "00:30:00", partition: str | None = None, launcher: str = "srun",
+                max_parallel: int = 0, python: str | None = None, srun_mpi: str = "pmix") -> Path:
+    """Write runs/<study>/slurm/ for the members not finished yet; returns the folder. Raises StudyError before
+    writing on bad input."""
+    study_dir = require_study(runs_dir, study).resolve()
+    if launcher not in LAUNCHERS:
+        raise StudyError(f"--launcher {launcher!r}: unknown; allowed: {', '.join(LAUNCHERS)}")
+    if srun_mpi not in SRUN_MPI:
+        raise StudyError(f"--srun-mpi {srun_mpi!r}: unknown; allowed: {', '.join(SRUN_MPI)}")
+    check_time("--time", time_limit)
+    check_time("--report-time", report_time)
+    if partition is not None and not _PARTITION.match(partition):
+        raise StudyError(f"--partition {partition!r}: not a partition name; allowed: letters, digits, '_', '.', '-', ','")
+    if max_parallel < 0:
+        raise StudyError(f"--max-parallel {max_parallel}: out of range; allowed: integer >= 0")
+    data = read_study(study_dir) or {}
+    ranks = np if np is not None else int(data.get("parameters", {}).get("np", 1))
+    if ranks < 1:
+        raise StudyError(f"--np {ranks}: out of range; allowed: integer >= 1")
+    members = study_members(study_dir)
+    if not members:
+        raise StudyError(f"study {study}: no members")
+    slurm_dir = study_dir / "slurm"
+    py = python or sys.executable
+    dirs = [study_dir / m.name for m in members if not is_finished(study_dir / m.name)]
+    (slurm_dir / "logs").mkdir(parents=True, exist_ok=True)
+    atomic_write_text(slurm_dir / "members.txt", "".join(f"{d}\n" for d in dirs))
+    if dirs:
+        atomic_write_text(slurm_dir / "members.sbatch", members_sbatch(study, slurm_dir, len(dirs), ranks,
+                                                                      time_limit, partition, launcher, max_parallel,
+                                                                      py))
+    elif (slurm_dir / "members.sbatch").exists():
+        (slurm_dir / "members.sbatch").unlink()
+    atomic_write_text(slurm_dir / "report.sbatch", report_sbatch(study, slurm_dir, study_dir.parent, report_time,
+                                                                partition, py))
+    atomic_write_text(slurm_dir / "submit.sh", submit_sh(study, len(dirs)))
+    (slurm_dir / "submit.sh").chmod(0o755)
+    shim = slurm_dir / "bin" / "mpirun"
+    if launcher == "srun":
+        atomic_write_text(shim, srun_shim(srun_mpi))
+        shim.chmod(0o755)
+    elif shim.exists():
+        shim.unlink()
+    return slurm_dir
+
+
+def slurm_command(runs_dir: Path, study: str, *, np: int | None, time_limit: str, report_time: str,
+                  partition: str | None, launcher: str, max_parallel: int, submit: bool,
+                  srun_mpi: str = "pmix") -> int:
+    if submit and shutil.which("sbatch") is None:
+        raise StudyError("--submit: sbatch not found on PATH (is this a SLURM login node?); without --submit the "
+                         "scripts are written and can be submitted there with slurm/submit.sh")
+    require_study(runs_dir, study)
+    slurm_dir = write_slurm(runs_dir, study, np=np, time_limit=time_limit, report_time=report_time,
+                            partition=partition, launcher=launcher, max_parallel=max_parallel, srun_mpi=srun_mpi)
+    n = len((slurm_dir / "members.txt").read_text().splitlines())
+    total = len(study_members(slurm_dir.parent))
+    print(f"slurm: {slurm_dir}: " + (f"members.sbatch (array of the {n} unfinished of {total} members), "
+                                     if n else f"no member array (all {total} members finished), ")
+          + "report.sbatch, submit.sh")
+    if not submit:
+        print(f"slurm: submit with: bash {slurm_dir / 'submit.sh'}")
+        return 0
+    proc = subprocess.run(["bash", str(slurm_dir / "submit.sh")], text=True, capture_output=True,
+                          stdin=subprocess.DEVNULL)
+    sys.stdout.write(proc.stdout)
+    if proc.returncode != 0:
+        lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+        raise StudyError(f"sbatch failed: {lines[-1] if lines else f'exit {proc.returncode}'}")
+    return 0

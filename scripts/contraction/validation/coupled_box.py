@@ -1,0 +1,28 @@
+"""The validation cases' common set-up: a blockMesh box of liquid (foam-templates/coupledBox) and a LIGGGHTS input
+from liggghts-input/<name>, rendered into <run_dir>/CFD and <run_dir>/DEM."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+from typing import Mapping
+
+from ..casegen.render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
+from ..config.demconfig import MAX_RAYLEIGH_FRACTION
+from ..steps.foamrun import run_foam
+
+
+def prepare_box_case(dem_input: str, values: Mapping[str, object], run_dir: str | Path, np: int = 1) -> Path:
+    """Render the box case and the DEM input ``liggghts-input/<dem_input>``, mesh (and decompose) it; returns CFD/."""
+    run_dir = Path(run_dir)
+    if run_dir.exists():
+        shutil.rmtree(run_dir)
+    cfd, dem = run_dir / "CFD", run_dir / "DEM"
+    # the DEM step limit of the Rayleigh check is the case files' one (demconfig.MAX_RAYLEIGH_FRACTION)
+    render_tree([FOAM_TEMPLATES / "coupledBox"], cfd, {**values, "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION})
+    render_tree([LIGGGHTS_TEMPLATES / dem_input], dem, values)
+    (dem / "post").mkdir(parents=True, exist_ok=True)
+    run_foam("blockMesh", cfd)
+    if np > 1:
+        run_foam("decomposePar", cfd, ["-force"])
+    return cfd
