@@ -130,8 +130,9 @@ else
     touch "$VENV/.installed-$reqhash"
     say "Python environment created"
 fi
-"$VENV/bin/python" -c "import gmsh, meshio, numpy, pandas, scipy, matplotlib, foamlib, tomli_w, markdown, contraction, erosion_post" \
-    || fail "the Python environment cannot import a dependency (gmsh, meshio, numpy, pandas, scipy, matplotlib, foamlib, tomli_w, markdown, contraction, erosion_post)"
+PY_MODULES="gmsh meshio numpy pandas scipy matplotlib foamlib tomli_w markdown jinja2 jsonschema pysand contraction erosion_post"
+"$VENV/bin/python" -c "import ${PY_MODULES// /, }" \
+    || fail "the Python environment cannot import a dependency (${PY_MODULES// /, })"
 
 # ---------------------------------------------------------------- 4. coupling/
 if [ -x "$ROOT/coupling/Allwmake" ]; then

@@ -68,7 +68,7 @@ def test_short_line_inside_file(tmp_path):
     lines = path.read_text().splitlines()
     lines[2] = ",".join(lines[2].split(",")[:10])
     path.write_text("\n".join(lines) + "\n")
-    with pytest.raises(InputError, match=r"line 3: 10 fields, the header has 42"):
+    with pytest.raises(InputError, match=r"line 3: 10 fields, the header has 45"):
         read_table(path, IMPACTS)
 
 
@@ -77,7 +77,7 @@ def test_long_line_inside_file(tmp_path):
     lines = path.read_text().splitlines()
     lines[3] = lines[3] + ",1,2"
     path.write_text("\n".join(lines) + "\n")
-    with pytest.raises(InputError, match=r"line 4: 44 fields, the header has 42"):
+    with pytest.raises(InputError, match=r"line 4: 47 fields, the header has 45"):
         read_table(path, IMPACTS)
 
 

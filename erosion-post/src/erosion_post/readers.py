@@ -40,6 +40,13 @@ class TableSchema:
     key: tuple[str, ...] = ()                    # one row per key: a repeated key is the same event twice
     #: the events of one group (e.g. a particle and a wall) cannot overlap in time (needs ``interval``)
     disjoint: tuple[str, ...] = ()
+    #: every column of the table in the order the DEM writes it (the required ones above and the rest)
+    written: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        extra = set(self.columns) - set(self.written)
+        if self.written and extra:
+            raise AssertionError(f"{self.name}: required columns not in the written table: {sorted(extra)}")
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -55,6 +62,21 @@ def _xyz(prefix: str, suffix: str = "") -> tuple[str, ...]:
 CONTACT_PHASE_COLUMNS = (("t_b",) + _xyz("v", "_b") + _xyz("w", "_b") + ("x_off", "y_off", "z_off")
                          + tuple(f"J{a}_b" for a in "xyz") + tuple(f"J{a}" for a in "xyz") + ("path", "complete"))
 
+#: The event tables' columns in the order the DEM's recorders write them (coupling/src/demCore/impactRecorder.C,
+#: collisionRecorder.C, snapshotWriter): the one declaration of the tables' layout (docs/event-tables.md). The
+#: readers require the typed subset of each schema; tests/fixtures/eventgen.py writes exactly these columns; and
+#: tests/dem/test_event_columns.py checks the C++ writers' headers against them.
+IMPACT_COLUMNS = (("id", "layer", "wall", "tri", "t_on", "t_off", "x", "y", "z") + _xyz("v", "_in") + _xyz("v", "_out")
+                  + _xyz("w", "_in") + _xyz("w", "_out") + ("nx", "ny", "nz", "step_on", "step_off", "complete",
+                                                            "step_b", "t_b") + _xyz("v", "_b") + _xyz("w", "_b")
+                  + ("x_off", "y_off", "z_off") + tuple(f"J{a}_b" for a in "xyz") + tuple(f"J{a}" for a in "xyz")
+                  + ("path",))
+COLLISION_COLUMNS = (("id_i", "id_j", "layer_i", "layer_j", "t_on", "t_off", "xi", "yi", "zi", "xj", "yj", "zj")
+                     + tuple(f"{q}{a}{p}_{s}" for q in ("v", "w") for s in ("in", "out") for p in ("i", "j")
+                             for a in "xyz")
+                     + ("nx", "ny", "nz", "vn_in", "vn_out", "step_on", "step_off", "complete"))
+SNAPSHOT_COLUMNS = ("t", "id", "layer", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "step")
+
 IMPACTS = TableSchema(
     name="impacts",
     ints=("id", "tri"),
@@ -64,7 +86,7 @@ IMPACTS = TableSchema(
     + _xyz("v", "_in") + _xyz("v", "_out") + _xyz("w", "_in") + _xyz("w", "_out")
     + ("nx", "ny", "nz") + CONTACT_PHASE_COLUMNS,
     times=("t_on", "t_off", "t_b"), speeds=_xyz("v", "_in") + _xyz("v", "_out") + _xyz("v", "_b"),
-    interval=("t_on", "t_off"), key=("id", "wall", "t_on"), disjoint=("id", "wall"),
+    interval=("t_on", "t_off"), key=("id", "wall", "t_on"), disjoint=("id", "wall"), written=IMPACT_COLUMNS,
 )
 
 COLLISIONS = TableSchema(
@@ -76,6 +98,7 @@ COLLISIONS = TableSchema(
     + ("nx", "ny", "nz"),
     times=("t_on", "t_off"), interval=("t_on", "t_off"), key=("id_i", "id_j", "t_on"),
     speeds=tuple(f"v{a}{p}_{s}" for s in ("in", "out") for p in ("i", "j") for a in "xyz"),
+    written=COLLISION_COLUMNS,
 )
 
 SNAPSHOTS = TableSchema(
@@ -83,7 +106,7 @@ SNAPSHOTS = TableSchema(
     ints=("id",),
     layers=("layer",),
     floats=("t", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz"),
-    times=("t",), speeds=("vx", "vy", "vz"), key=("id", "t"),
+    times=("t",), speeds=("vx", "vy", "vz"), key=("id", "t"), written=SNAPSHOT_COLUMNS,
 )
 
 MEASURED_PROFILE = TableSchema(name="measured profile", floats=("L_mm", "depth_um"), key=("L_mm",))

@@ -5,8 +5,11 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
+
+import jsonschema
 
 from erosion_post.errors import InputError
 
@@ -104,74 +107,75 @@ class RunConfig:
         return self.inlet_velocity * math.pi * self.geometry.D1**2 / 4.0
 
 
-class _Reader:
-    """Typed access to nested keys with one-line errors naming file and key."""
-
-    def __init__(self, path: Path, data: dict[str, Any]) -> None:
-        self.path = path
-        self.data = data
-
-    def raw(self, key: str, *, required: bool = True) -> Any:
-        node: Any = self.data
-        for part in key.split("."):
-            if not isinstance(node, dict) or part not in node:
-                if required:
-                    raise InputError(f"{self.path}: required key '{key}' is missing")
-                return None
-            node = node[part]
-        return node
-
-    def text(self, key: str, allowed: tuple[str, ...] | None = None) -> str:
-        value = self.raw(key)
-        if not isinstance(value, str) or not value:
-            raise InputError(f"{self.path}: key '{key}' must be a non-empty string, got {value!r}")
-        if allowed is not None and value not in allowed:
-            raise InputError(f"{self.path}: key '{key}'={value!r} is not allowed; allowed: {', '.join(allowed)}")
-        return value
-
-    def number(
-        self, key: str, *, lo: float | None = None, hi: float | None = None, lo_open: bool = False,
-        required: bool = True,
-    ) -> float | None:
-        value = self.raw(key, required=required)
-        if value is None and not required:
-            return None
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise InputError(f"{self.path}: key '{key}' must be a finite number, got {value!r}")
-        value = float(value)
-        below = lo is not None and (value <= lo if lo_open else value < lo)
-        above = hi is not None and value > hi
-        if below or above:
-            left = "(" if lo_open else "["
-            raise InputError(
-                f"{self.path}: key '{key}'={value:g} is out of range; allowed: "
-                f"{left}{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}]"
-            )
-        return value
-
-    def integer(self, key: str, *, lo: int | None = None, required: bool = True) -> int | None:
-        value = self.raw(key, required=required)
-        if value is None and not required:
-            return None
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise InputError(f"{self.path}: key '{key}' must be an integer, got {value!r}")
-        if lo is not None and value < lo:
-            raise InputError(f"{self.path}: key '{key}'={value} is out of range; allowed: >= {lo}")
-        return value
+#: the run.json contract, shared with the toolkit that writes it (contraction validates what it wrote against it)
+SCHEMA_FILE = Path(__file__).with_name("data") / "run.schema.json"
 
 
-def _gravity(r: "_Reader") -> tuple[float, float, float]:
-    g = r.raw("dem.gravity", required=False)
-    if g is None:
-        return (0.0, 0.0, 0.0)
-    if (not isinstance(g, list) or len(g) != 3
-            or not all(isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in g)):
-        raise InputError(f"{r.path}: key 'dem.gravity' must be a list of three finite numbers, got {g!r}")
-    return (float(g[0]), float(g[1]), float(g[2]))
+@lru_cache(maxsize=1)
+def run_schema() -> dict[str, Any]:
+    return json.loads(SCHEMA_FILE.read_text())
+
+
+def _range(schema: Mapping[str, Any]) -> str:
+    lo_open = "exclusiveMinimum" in schema
+    lo = schema.get("exclusiveMinimum", schema.get("minimum"))
+    hi = schema.get("exclusiveMaximum", schema.get("maximum"))
+    left, right = ("(" if lo_open else "["), (")" if "exclusiveMaximum" in schema else "]")
+    return f"{left}{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}{right}"
+
+
+def _message(error: jsonschema.ValidationError) -> str:
+    """One line naming the key (dotted path) and what is wrong with it."""
+    key = ".".join(str(p) for p in error.absolute_path)
+    value, kind = error.instance, error.validator
+    if kind == "required":
+        missing = error.message.split("'")[1]
+        return f"required key '{key + '.' if key else ''}{missing}' is missing"
+    if kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
+        return f"key '{key}'={value:g} is out of range; allowed: {_range(error.schema)}"
+    if kind in ("enum", "const"):
+        allowed = error.validator_value if kind == "enum" else [error.validator_value]
+        return f"key '{key}'={value!r} is not allowed; allowed: {', '.join(map(str, allowed))}"
+    if kind == "type":
+        wanted = error.validator_value if isinstance(error.validator_value, list) else [error.validator_value]
+        words = {"number": "a finite number", "integer": "an integer", "string": "a string", "object": "an object",
+                 "array": "a list", "null": "null"}
+        return f"key '{key}' must be {' or '.join(words.get(w, w) for w in wanted)}, got {value!r}"
+    return f"key '{key}': {error.message}"
+
+
+def _non_finite(node: Any, key: str = "") -> str | None:
+    """The dotted key of the first NaN or infinite number (JSON's NaN / Infinity), None without one."""
+    if isinstance(node, float) and not math.isfinite(node):
+        return key
+    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
+    for k, v in items:
+        if (found := _non_finite(v, f"{key}.{k}" if key else str(k))) is not None:
+            return found
+    return None
+
+
+def check_run_record(data: Any, where: str = "run.json") -> None:
+    """Validate a run.json record against the schema; InputError (one line: the file, the key) on the first
+    problem, the one most relevant by jsonschema's ranking."""
+    if (bad := _non_finite(data)) is not None:
+        raise InputError(f"{where}: key '{bad}' must be a finite number, got {data_at(data, bad)!r}")
+    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(run_schema()).iter_errors(data))
+    if error is not None:
+        raise InputError(f"{where}: {_message(error)}")
+    g = data["geometry"]
+    if g["D2"] >= g["D1"]:
+        raise InputError(f"{where}: geometry.D2={g['D2']:g} must be smaller than geometry.D1={g['D1']:g}")
+
+
+def data_at(data: Any, key: str) -> Any:
+    for part in key.split("."):
+        data = data[int(part)] if isinstance(data, list) else data[part]
+    return data
 
 
 def read_run_config(path: Path | str) -> RunConfig:
-    """Read and validate run.json (see the run-directory contract in the README)."""
+    """Read run.json and validate it against the schema (SCHEMA_FILE)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: file not found")
@@ -187,56 +191,29 @@ def read_run_config(path: Path | str) -> RunConfig:
         raise InputError(f"{path}: line {exc.lineno}, column {exc.colno}: invalid JSON ({exc.msg})") from None
     if not isinstance(data, dict):
         raise InputError(f"{path}: top level must be a JSON object")
-    r = _Reader(path, data)
-    pos = {"lo": 0.0, "lo_open": True}
-    geometry = Geometry(
-        D1=r.number("geometry.D1", **pos), D2=r.number("geometry.D2", **pos),
-        L1=r.number("geometry.L1", **pos), L2=r.number("geometry.L2", **pos),
-        z_step=r.number("geometry.z_step"),
-    )
-    if geometry.D2 >= geometry.D1:
-        raise InputError(f"{path}: geometry.D2={geometry.D2:g} must be smaller than geometry.D1={geometry.D1:g}")
-    materials = Materials(
-        e_pp=r.number("materials.e_pp", lo=0.0, hi=1.0), e_pw=r.number("materials.e_pw", lo=0.0, hi=1.0),
-        mu_pp=r.number("materials.mu_pp", lo=0.0), mu_pw=r.number("materials.mu_pw", lo=0.0),
-        E_p=r.number("materials.E_p", **pos), nu_p=r.number("materials.nu_p", lo=-1.0, hi=0.5, lo_open=True),
-        E_w=r.number("materials.E_w", **pos), nu_w=r.number("materials.nu_w", lo=-1.0, hi=0.5, lo_open=True),
-    )
-    mode = r.text("release.mode", allowed=("layers", "feed"))
-    release = Release(
-        mode=mode,
-        distance=r.number("release.distance", **pos),
-        layer_gap=r.number("release.layer_gap", lo=0.0, required=mode == "layers"),
-        n_particles=r.integer("release.n_particles", lo=1, required=False),
-    )
-    snapshots = Snapshots()
-    if r.raw("snapshots", required=False) is not None:
-        snapshots = Snapshots(
-            distance=r.number("snapshots.distance", required=False, **pos),
-            every=r.integer("snapshots.every", lo=1, required=False),
-        )
-    versions = r.raw("versions", required=False) or {}
-    if not isinstance(versions, dict):
-        raise InputError(f"{path}: key 'versions' must be an object")
+    check_run_record(data, str(path))
+    g, f, m, rel = data["geometry"], data["fluid"], data["materials"], data["release"]
+    snaps = data.get("snapshots") or {}
+    gravity = (data["dem"].get("gravity") or [0.0, 0.0, 0.0])
     return RunConfig(
-        case=r.text("case"),
-        member=r.text("member"),
-        geometry=geometry,
-        fluid=Fluid(
-            name=r.text("fluid.name"), rho=r.number("fluid.rho", **pos),
-            # a powerLaw fluid has no single viscosity (run.json's fluid.mu is null, K and n describe it)
-            mu=r.number("fluid.mu", required=r.raw("fluid.model", required=False) != "powerLaw", **pos),
-            model=r.text("fluid.model"),
-        ),
-        inlet_velocity=r.number("inlet_velocity", **pos),
-        seed=r.integer("seed"),
-        particles=Particles(d=r.number("particles.d", **pos), rho=r.number("particles.rho", **pos)),
-        materials=materials,
-        dem_dt=r.number("dem.dt", **pos),
-        cfd_dt=r.number("cfd.dt", **pos),
-        release=release,
-        concentration=r.number("feed.concentration", required=False, **pos),
-        gravity=_gravity(r),
-        snapshots=snapshots,
-        versions=versions,
+        case=data["case"],
+        member=data["member"],
+        geometry=Geometry(D1=float(g["D1"]), D2=float(g["D2"]), L1=float(g["L1"]), L2=float(g["L2"]),
+                          z_step=float(g["z_step"])),
+        fluid=Fluid(name=f["name"], rho=float(f["rho"]), mu=None if f.get("mu") is None else float(f["mu"]),
+                    model=f["model"]),
+        inlet_velocity=float(data["inlet_velocity"]),
+        seed=int(data["seed"]),
+        particles=Particles(d=float(data["particles"]["d"]), rho=float(data["particles"]["rho"])),
+        materials=Materials(**{k: float(m[k]) for k in ("e_pp", "e_pw", "mu_pp", "mu_pw", "E_p", "nu_p", "E_w",
+                                                         "nu_w")}),
+        dem_dt=float(data["dem"]["dt"]),
+        cfd_dt=float(data["cfd"]["dt"]),
+        release=Release(mode=rel["mode"], distance=float(rel["distance"]),
+                        layer_gap=None if rel.get("layer_gap") is None else float(rel["layer_gap"]),
+                        n_particles=rel.get("n_particles")),
+        concentration=(data.get("feed") or {}).get("concentration"),
+        gravity=(float(gravity[0]), float(gravity[1]), float(gravity[2])),
+        snapshots=Snapshots(distance=snaps.get("distance"), every=snaps.get("every")),
+        versions=data.get("versions") or {},
     )

@@ -332,7 +332,20 @@ def render_dem(case: Case, run_dir: Path, particles: list[Particle] | None = Non
     if "versions" not in read_json_dict(Path(run_dir) / RUN_FILE):
         fields["versions"] = software_versions()
     update_run(Path(run_dir), fields)
+    check_run_contract(Path(run_dir) / RUN_FILE)
     return particles
+
+
+def check_run_contract(run_json: Path) -> None:
+    """The run record as the DEM step leaves it (complete: what erosion-post reads) meets the run.json schema
+    that erosion-post validates against too (erosion_post/data/run.schema.json); DemError (one line) if not."""
+    from erosion_post.errors import InputError
+    from erosion_post.run_config import check_run_record
+
+    try:
+        check_run_record(read_json_dict(run_json), str(run_json))
+    except InputError as exc:
+        raise DemError(f"the run record breaks its contract (run.schema.json): {exc}") from None
 
 
 # --------------------------------------------------------------------------------------- running
