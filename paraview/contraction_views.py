@@ -2,7 +2,7 @@
 # RUN_DIR/render/views.py with the member's configuration below (cameras, inputs, titles).
 #
 #   interactively:   ParaView > View > Python Shell > Run Script > views.py   (or: pvpython views.py)
-#   pictures:        xvfb-run -a pvbatch views.py --save DIR                   (what `contraction render` runs)
+#   pictures:        xvfb-run -a pvbatch views.py --save DIR      (`contraction render` runs pvbatch on its own Xvfb)
 #
 # Views: "flow" (axial slice coloured by |U|, particle tracks by speed), "wall" (the reducing wall's inner edge with
 # the mesh edges, the tracks and the first-contact points), "erosion" (the reducing wall from upstream, coloured by

@@ -64,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--run-dir", type=Path, required=True, help="member directory holding member.toml")
     p.add_argument("--np", type=int, default=None, help="MPI ranks (overrides run.np of member.toml)")
     p.add_argument("--until", default=None, help="stop after this step (mesh, flow, dem, coupled, analyze)")
-    p = sub.add_parser("render", help="pictures of a member run (ParaView pvbatch under xvfb-run)",
+    p = sub.add_parser("render", help="pictures of a member run (ParaView pvbatch on a private Xvfb server)",
                        description="Renders RUN_DIR/render/flow.png (axial slice coloured by |U|, particle tracks "
                                    "by speed), wall.png (the reducing wall's inner edge: mesh edges, tracks, first "
                                    "contacts) and erosion.png (the reducing wall from upstream coloured by erosion "

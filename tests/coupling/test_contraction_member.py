@@ -156,11 +156,14 @@ def test_face_plane_and_tetrahedral_cell_search_give_the_same_impacts(serial, tm
     _same_table(serial, run, rtol=1e-12)
 
 
-def _render(run: Path, out: Path, *extra: str) -> dict:
-    proc = subprocess.run([sys.executable, "-m", "contraction.cli", "render", str(run), "--out", str(out), *extra],
-                          capture_output=True, text=True, stdin=subprocess.DEVNULL)
-    assert proc.returncode == 0, proc.stderr + proc.stdout
-    return json.loads((out / "views.json").read_text())
+def _render_together(run: Path, jobs: dict[Path, tuple[str, ...]]) -> None:
+    """`contraction render` of one run into several folders at the same time (each on its own X server)."""
+    procs = [subprocess.Popen([sys.executable, "-m", "contraction.cli", "render", str(run), "--out", str(out), *extra],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, stdin=subprocess.DEVNULL)
+             for out, extra in jobs.items()]
+    for p in procs:
+        out, err = p.communicate(timeout=600)
+        assert p.returncode == 0, err + out
 
 
 def _along(mesh) -> np.ndarray:
@@ -190,8 +193,8 @@ def test_render_draws_the_three_views_with_the_particles_where_they_are(serial, 
 
     from contraction.views.pictures import Camera, LAYER_NAMES, VIEWS, project
 
-    config = _render(serial, tmp_path / "with")
-    _render(serial, tmp_path / "bare", "--no-particles")
+    _render_together(serial, {tmp_path / "with": (), tmp_path / "bare": ("--no-particles",)})
+    config = json.loads((tmp_path / "with" / "views.json").read_text())
     assert (tmp_path / "with/views.py").is_file() and "CONFIG = json.loads" in (tmp_path / "with/views.py").read_text()
     layer_rgb = np.array([[255, 0, 255], [0, 217, 255]])                  # layers I and J (contraction_views.py)
     width, height = config["image_size"]

@@ -1,5 +1,5 @@
 """Pictures of one member run: the liquid, the particle tracks, the wall contacts and the erosion map, rendered by
-ParaView's ``pvbatch`` (headless, under ``xvfb-run``) into ``RUN_DIR/render/``.
+ParaView's ``pvbatch`` (headless, on a private Xvfb X server) into ``RUN_DIR/render/``.
 
     RUN_DIR/render/flow.png        1. axial slice through the contraction coloured by |U|, particle tracks by speed
     RUN_DIR/render/wall.png        2. zoom on the reducing wall and its inner edge: mesh edges, tracks, first contacts
@@ -12,6 +12,7 @@ ParaView's ``pvbatch`` (headless, under ``xvfb-run``) into ``RUN_DIR/render/``.
     RUN_DIR/render/contacts.vtu    first contact of each particle with the reducing wall (3D position), ``layer``
     RUN_DIR/render/contacts_rz.vtu the same folded onto (r, z)
     RUN_DIR/render/sample.vtu      the sample region's edges on the reducing wall (two circles)
+    RUN_DIR/log.render             pvbatch's and Xvfb's output (``--out DIR``: log.<DIR's name> next to DIR)
 
 The tracks join the particle VTK frames (every ``dem.vtk_every`` DEM steps over the whole pipe) and the near-wall
 snapshots (every ``recorders.snapshot_every`` steps within ``recorders.snapshot_distance`` of the reducing wall),
@@ -25,13 +26,15 @@ from __future__ import annotations
 import json
 import math
 import os
+import select
 import shutil
 import subprocess
 import tempfile
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import IO, Iterator, Mapping, Sequence
 
 import meshio
 import numpy as np
@@ -304,22 +307,54 @@ def views_script(config: Mapping) -> str:
     return render_text(text, {"config_json": json.dumps(config, indent=1, sort_keys=True)}, str(VIEWS_TEMPLATE))
 
 
-def _tools() -> list[str]:
-    missing = [t for t in ("pvbatch", "xvfb-run") if shutil.which(t) is None]
+def _tools() -> None:
+    missing = [t for t in ("pvbatch", "Xvfb") if shutil.which(t) is None]
     if missing:
         raise RenderError(f"{' and '.join(missing)} not found on PATH (ParaView and Xvfb: run `make setup`)")
-    return ["xvfb-run", "-a", "-s", "-screen 0 1920x1080x24", "pvbatch"]
+
+
+@contextmanager
+def virtual_display(log: IO[str], timeout_s: float = 30.0) -> Iterator[str]:
+    """A private Xvfb X server for pvbatch; yields its DISPLAY. Xvfb chooses a free display number itself and
+    reports it (``-displayfd``), so renders that start at the same time never race for one (``xvfb-run -a``
+    does); the server is stopped when the block ends."""
+    read_fd, write_fd = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1920x1080x24", "-nolisten", "tcp"], pass_fds=(write_fd,), stdout=log,
+                            stderr=log, stdin=subprocess.DEVNULL, start_new_session=True)
+    os.close(write_fd)
+    try:
+        number = b""
+        deadline = time.monotonic() + timeout_s
+        while not number.endswith(b"\n"):
+            ready, _, _ = select.select([read_fd], [], [], max(deadline - time.monotonic(), 0.0))
+            chunk = os.read(read_fd, 16) if ready else b""
+            if not chunk:
+                raise RenderError(f"Xvfb did not start (exit {proc.poll()}); see {log.name}")
+            number += chunk
+        yield f":{int(number)}"
+    finally:
+        os.close(read_fd)
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
 
 
 def run_views(script: Path, out: Path, log: Path) -> None:
-    """pvbatch the views script, saving the PNGs into ``out``; RenderError with the log's last line on failure."""
-    cmd = [*_tools(), str(script), "--save", str(out)]
+    """pvbatch the views script on a private X server, saving the PNGs into ``out``; RenderError with the log's
+    last line on failure."""
+    _tools()
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
     with open(log, "w") as fh:
-        try:
-            proc = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, env=env, timeout=RENDER_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            raise RenderError(f"pvbatch did not finish within {RENDER_TIMEOUT_S} s (log: {log})") from None
+        with virtual_display(fh) as display:
+            try:
+                proc = subprocess.run(["pvbatch", str(script), "--save", str(out)], stdout=fh,
+                                      stderr=subprocess.STDOUT, env={**env, "DISPLAY": display},
+                                      timeout=RENDER_TIMEOUT_S, stdin=subprocess.DEVNULL)
+            except subprocess.TimeoutExpired:
+                raise RenderError(f"pvbatch did not finish within {RENDER_TIMEOUT_S} s (log: {log})") from None
     if proc.returncode != 0:
         tail = [ln for ln in log.read_text(errors="replace").splitlines() if ln.strip()][-1:] or ["(no output)"]
         raise RenderError(f"pvbatch failed (exit {proc.returncode}): {tail[0].strip()} (log: {log})")
@@ -352,7 +387,7 @@ def render_member(run_dir: Path, views: Sequence[str] = VIEWS, out: Path | None 
         config["data_dir"] = str(Path(final_dir or out).resolve())
         (tmp / "views.py").write_text(views_script(config))
         (tmp / "views.json").write_text(json.dumps(config, indent=1, sort_keys=True))
-        log = run_dir / "log.render"
+        log = out.parent / f"log.{out.name}"          # RUN_DIR/log.render by default
         run_views(tmp / "views.py", tmp, log)          # the script reads the data next to it
         missing = [v for v in views if not (tmp / f"{v}.png").is_file()]
         if missing:
