@@ -41,7 +41,7 @@ from contraction.config.caseconfig import Case, load_case  # noqa: E402
 from contraction.steps.coupled import prepare_coupled, run_coupled  # noqa: E402
 from contraction.steps.dem import render_dem  # noqa: E402
 from contraction.steps.flowcase import flow_template_values, prepare_flow, solve_flow  # noqa: E402
-from contraction.steps.foamrun import foam_env, mpirun_prefix, run_foam, solver_iterations  # noqa: E402
+from contraction.steps.foamrun import foam_env, mpirun_prefix, run_foam, solver_iterations, set_dict_entry  # noqa: E402
 from contraction.casegen.render import FOAM_TEMPLATES, render_tree  # noqa: E402
 
 from benchlib import lattice_particles, median, rotated, timed  # noqa: E402
@@ -109,16 +109,11 @@ def bench_case(args: argparse.Namespace, ranks: int) -> Case:
     return load_case(CASE_FILE, overrides)
 
 
-def set_entry(case_dir: Path, dict_file: str, entry: str, value: str) -> None:
-    run_foam("foamDictionary", case_dir, [dict_file, "-entry", entry, "-set", value],
-             log_name=f"foamDictionary.{entry.replace('/', '.')}")
-
-
 def use_legacy_pressure_solver(case_dir: Path) -> None:
     """The pressure solver the templates had before: the GAMG preconditioner's coarsest level of 200 cells per
     rank solved directly."""
-    set_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/directSolveCoarsest", "true")
-    set_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/nCellsInCoarsestLevel", "200")
+    set_dict_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/directSolveCoarsest", True)
+    set_dict_entry(case_dir, "system/fvSolution", "solvers/p/preconditioner/nCellsInCoarsestLevel", 200)
 
 
 def steady_case(case: Case, base: Path, run_dir: Path, iterations: int) -> Path:
@@ -129,8 +124,8 @@ def steady_case(case: Case, base: Path, run_dir: Path, iterations: int) -> Path:
     for entry in ("constant", "0"):
         shutil.copytree(base / "flow" / entry, flow / entry)
     render_tree([FOAM_TEMPLATES / "steadyFlow" / "system"], flow / "system", flow_template_values(case))
-    set_entry(flow, "system/controlDict", "endTime", str(iterations))
-    set_entry(flow, "system/controlDict", "writeInterval", str(iterations))
+    set_dict_entry(flow, "system/controlDict", "endTime", iterations)
+    set_dict_entry(flow, "system/controlDict", "writeInterval", iterations)
     return flow
 
 
@@ -194,7 +189,7 @@ def main(argv: list[str] | None = None) -> int:
         if run.variant in ("coupled-10k", "dem-10k"):
             render_dem(cases[run.ranks], run_dir, lattice)
         if run.variant == "pimpleFoam":
-            set_entry(cfd, "system/controlDict", "application", "pimpleFoam")
+            set_dict_entry(cfd, "system/controlDict", "application", "pimpleFoam")
         return cfd
 
     def prepare(run: Run, run_dir: Path) -> Callable[[], object]:

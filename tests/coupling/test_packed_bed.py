@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from contraction.validation.packed_bed import PackedBedSpec, run_packed_bed
 
 pytestmark = pytest.mark.openfoam
@@ -28,18 +27,20 @@ def test_pressure_drop_within_ten_percent_of_ergun(bed):
 
 def test_drag_on_particles_balances_source_on_liquid_every_step(bed):
     d = bed["diagnostics"]
-    drag, source = d[:, 5:8], d[:, 8:11]
+    drag = d[["dragX", "dragY", "dragZ"]].to_numpy()
+    source = d[["sourceX", "sourceY", "sourceZ"]].to_numpy()
     moving = np.linalg.norm(drag, axis=1) > 0
     assert moving.sum() >= len(d) - 1
     rel = np.linalg.norm(drag + source, axis=1)[moving] / np.linalg.norm(drag, axis=1)[moving]
     assert rel.max() < 1e-10
-    assert np.allclose(d[moving, 11], rel, atol=1e-12)   # the diagnostics report the same balance
+    assert np.allclose(d["balanceRelErr"].to_numpy()[moving], rel, atol=1e-12)   # the diagnostics say the same
 
 
 def test_particle_volume_summed_over_cells_is_exact(bed):
     d = bed["diagnostics"]
-    assert np.all(d[:, 14] > 0)
-    assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
+    total, in_cells = d["particleVolume"].to_numpy(), d["particleVolumeInCells"].to_numpy()
+    assert np.all(total > 0)
+    assert np.max(np.abs(in_cells - total) / total) < 1e-10
 
 
 def test_void_fraction_in_the_bed_is_the_voidage(bed):

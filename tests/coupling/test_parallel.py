@@ -8,7 +8,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-
+from contraction.steps.coupling_output import read_diagnostics
 from contraction.validation.settling import SettlingSpec, approach_curve, run_settling
 
 pytestmark = [pytest.mark.openfoam, pytest.mark.mpi]
@@ -39,9 +39,8 @@ def test_two_ranks_match_serial_after_100_coupling_steps(runs):
 
 def test_two_way_exchange_balances_with_interpolated_liquid_velocity(runs):
     for r in runs.values():
-        d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
-                       ndmin=2)
-        drag, source = d[:, 5:8], d[:, 8:11]
+        d = read_diagnostics(r["run_dir"] / "CFD")
+        drag, source = d[["dragX", "dragY", "dragZ"]].to_numpy(), d[["sourceX", "sourceY", "sourceZ"]].to_numpy()
         moving = np.linalg.norm(drag, axis=1) > 0
         rel = np.linalg.norm(drag + source, axis=1)[moving] / np.linalg.norm(drag, axis=1)[moving]
         assert moving.sum() > 90 and rel.max() < 1e-10
@@ -65,9 +64,10 @@ def test_continuity_source_conserves_liquid_volume_and_moves_with_the_particle(r
     h = 2.5e-3                                    # the box's cell size
     runs = request.getfixturevalue("runs" if model == "centre" else "divided_runs")
     for r in runs.values():
-        d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
-                       ndmin=2)
-        liquid_volume_source, moment, flux = d[:, 18], d[:, 19:22], d[:, 22:25]
+        d = read_diagnostics(r["run_dir"] / "CFD")
+        liquid_volume_source = d["liquidVolumeSource"].to_numpy()
+        moment = d[["ddtAlphaMomentX", "ddtAlphaMomentY", "ddtAlphaMomentZ"]].to_numpy()
+        flux = d[["particleVolumeFluxX", "particleVolumeFluxY", "particleVolumeFluxZ"]].to_numpy()
         scale = np.linalg.norm(flux, axis=1)
         assert scale[0] == 0 and np.all(scale[1:] > 0)      # released from rest
         assert np.all(np.abs(liquid_volume_source) <= 1e-12 * scale.max() / h)
@@ -86,9 +86,9 @@ def test_the_flux_form_of_the_continuity_source_keeps_the_particle_on_the_drag_l
     void fraction jumps when the particle changes cell (at z = 10 mm here), the one-step source pushes the liquid
     around the particle, and it leaves the curve by 1.7 % (still within the 2 % of the settling validation)."""
     flux_form, time_form = runs[1], time_derivative_run
-    d = np.loadtxt(time_form["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
-                   ndmin=2)
-    assert np.count_nonzero(d[:, 19:22]) > 0      # the time-differenced source did act (the cell change)
+    d = read_diagnostics(time_form["run_dir"] / "CFD")
+    # the time-differenced source did act (the cell change)
+    assert np.count_nonzero(d[["ddtAlphaMomentX", "ddtAlphaMomentY", "ddtAlphaMomentZ"]].to_numpy()) > 0
 
     def deviation(r: dict) -> float:
         spec = SettlingSpec(**r["spec"])
@@ -112,10 +112,9 @@ def test_gaussian_kernel_two_ranks_match_serial_and_conserve_volume(gaussian_run
     np.testing.assert_allclose(b["z"], a["z"], rtol=1e-6)
     np.testing.assert_allclose(b["v"], a["v"], rtol=1e-6, atol=1e-6 * abs(a["v"]).max())
     for r in gaussian_runs.values():
-        d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#",
-                       ndmin=2)
-        assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
-        assert d[:, 4].min() < 1 - 1e-4          # the particle's volume is in the void fraction
+        d = read_diagnostics(r["run_dir"] / "CFD")
+        assert np.max(np.abs(d["particleVolumeInCells"] - d["particleVolume"]) / d["particleVolume"]) < 1e-10
+        assert d["alphaMin"].min() < 1 - 1e-4          # the particle's volume is in the void fraction
 
 
 def test_diffused_deposit_runs_two_way_and_conserves_volume(tmp_path):
@@ -123,8 +122,9 @@ def test_diffused_deposit_runs_two_way_and_conserves_volume(tmp_path):
     completes, the particle volume in the cells equals the particle's and the liquid volume source sums to 0."""
     spec = dataclasses.replace(_spec(1), void_fraction="diffused", averaging_width=3.0, end_time=0.002)
     r = run_settling(spec, tmp_path / "run")
-    d = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
+    d = read_diagnostics(r["run_dir"] / "CFD")
     assert len(d) == 20
-    assert np.max(np.abs(d[:, 13] - d[:, 14]) / d[:, 14]) < 1e-10
-    scale = np.linalg.norm(d[:, 22:25], axis=1).max()
-    assert np.all(np.abs(d[:, 18]) <= 1e-9 * scale / 2.5e-3)
+    assert np.max(np.abs(d["particleVolumeInCells"] - d["particleVolume"]) / d["particleVolume"]) < 1e-10
+    flux = d[["particleVolumeFluxX", "particleVolumeFluxY", "particleVolumeFluxZ"]].to_numpy()
+    scale = np.linalg.norm(flux, axis=1).max()
+    assert np.all(np.abs(d["liquidVolumeSource"]) <= 1e-9 * scale / 2.5e-3)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
+from contraction.steps.coupling_output import read_diagnostics
 from contraction.validation.settling import SettlingSpec, approach_curve, run_settling
 
 pytestmark = pytest.mark.openfoam
@@ -47,9 +47,9 @@ def test_approach_curve_within_two_percent(settled):
 
 def test_diagnostics_locate_the_particle_every_step(settled):
     _, r = settled
-    diag = np.loadtxt(r["run_dir"] / "CFD/postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
+    diag = read_diagnostics(r["run_dir"] / "CFD")
     assert len(diag) == round(r["spec"]["end_time"] / (r["spec"]["dem_dt"] * r["spec"]["dem_steps_per_cfd"]))
-    assert np.all(diag[:, 1] == 1) and np.all(diag[:, 2] == 1) and np.all(diag[:, 3] == 0)
+    assert (diag["nTotal"] == 1).all() and (diag["nLocated"] == 1).all() and (diag["nOutside"] == 0).all()
     timing = (r["run_dir"] / "CFD/postProcessing/coupling/timing.dat").read_text()
     assert "tDEM_s" in timing and "tExchange_s" in timing
 

@@ -26,7 +26,6 @@ import signal
 import subprocess
 from pathlib import Path
 
-import numpy as np
 
 from ..casegen.render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
 from ..config.caseconfig import Case
@@ -34,6 +33,7 @@ from ..config.demconfig import MAX_RAYLEIGH_FRACTION
 from ..files import atomic_path, atomic_write_json
 from .dem import find_dem_driver, liggghts_error, render_dem, run_steps
 from .dem import template_values as dem_template_values
+from .coupling_output import read_diagnostics, read_timing
 from .foamrun import (
     FoamError,
     foam_env,
@@ -254,11 +254,11 @@ def coupled_summary(run_dir: Path) -> dict:
     import pandas as pd
 
     cfd, post = run_dir / "CFD", run_dir / "DEM" / "post"
-    timing = dict(line.split() for line in (cfd / "postProcessing/coupling/timing.dat").read_text().splitlines())
-    diag = np.loadtxt(cfd / "postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
+    timing = read_timing(cfd)
+    diag = read_diagnostics(cfd)
     out: dict = {"wall_time_split_s": {k.removesuffix("_s"): float(v) for k, v in timing.items()},
-                 "coupling_steps": int(len(diag)), "particles": int(diag[-1, 1]),
-                 "located_min": int(diag[:, 2].min()), "outside_max": int(diag[:, 3].max())}
+                 "coupling_steps": int(len(diag)), "particles": int(diag["nTotal"].iloc[-1]),
+                 "located_min": int(diag["nLocated"].min()), "outside_max": int(diag["nOutside"].max())}
     impacts = pd.read_csv(post / "impacts.csv") if (post / "impacts.csv").is_file() else pd.DataFrame()
     if len(impacts):
         out["impacts"] = {f"{w}/{layer}": int(n) for (w, layer), n in impacts.groupby(["wall", "layer"]).size().items()}

@@ -22,6 +22,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from foamlib import FoamFile
+
 from ..casegen.inlet_profile import write_inlet_profile
 from ..casegen.mesh import WALLS, build_contraction
 from ..casegen.render import FOAM_TEMPLATES, render_tree
@@ -90,12 +92,21 @@ def flow_template_values(case: Case) -> dict[str, object]:
     }
 
 
+def set_wall_patches(boundary: Path, walls: tuple[str, ...]) -> None:
+    """gmshToFoam makes every patch a ``patch``: give the walls their type (foamlib edits the polyMesh boundary
+    list in place)."""
+    f = FoamFile(boundary)
+    patches = f[None]
+    missing = sorted(set(walls) - {name for name, _ in patches})
+    if missing:
+        raise FoamError(f"{boundary}: no patch {', '.join(missing)} (the mesh's physical groups)")
+    f[None] = [(name, {**entry, "type": "wall"} if name in walls else entry) for name, entry in patches]
+
+
 def convert_mesh(cfd: Path, msh: Path) -> None:
     """gmsh MSH 2.2 -> polyMesh, wall patch types, and a checkMesh that must report OK."""
     run_foam("gmshToFoam", cfd, [str(msh.relative_to(cfd))])
-    for wall in WALLS:
-        run_foam("foamDictionary", cfd, ["constant/polyMesh/boundary", "-entry", f"entry0/{wall}/type",
-                                          "-set", "wall"], log_name=f"foamDictionary.{wall}")
+    set_wall_patches(cfd / "constant" / "polyMesh" / "boundary", WALLS)
     log = run_foam("checkMesh", cfd)
     if "Mesh OK." not in log.read_text():
         raise FoamError(f"checkMesh found problems in the mesh of {cfd} (see {log})")

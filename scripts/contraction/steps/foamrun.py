@@ -110,3 +110,12 @@ def run_foam(app: str, case: Path, args: Sequence[str] = (), *, np: int = 1, log
     if check and proc.returncode != 0:
         raise FoamError(f"{app} failed (exit {proc.returncode}) in {case}: {_last_error(log)} (see {log})")
     return log
+
+
+def set_dict_entry(case_dir: Path, dict_file: str, entry: str, value: object) -> None:
+    """Set one keyword of an OpenFOAM dictionary of a case (``entry``: a keyword, or a/b/c into sub-dictionaries),
+    through foamlib; the rest of the file is kept."""
+    from foamlib import FoamFile
+
+    keys = tuple(entry.split("/"))
+    FoamFile(Path(case_dir) / dict_file)[keys if len(keys) > 1 else keys[0]] = value

@@ -34,6 +34,7 @@ from ..config.caseconfig import same_mesh
 from ..files import read_json_dict
 from ..steps.rundir import STEPS, marker_wall_time, member_state, read_status
 from .study import Member, StudyError, read_study, require_study, study_members
+from .templates import render
 
 #: the figure files of ``erosion-post figures`` and the paper's figure each stands for
 FIGURES: dict[str, str] = {
@@ -520,42 +521,20 @@ def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claim
                     pictures: Sequence[Mapping[str, Any]] = ()) -> str:
     finished = [m for m in infos if m.finished]
     groups = ", ".join(f"{g['fluid']} u={g['inlet_velocity']:g} m/s ({len(g['runs'])} repeat(s))" for g in profile_index)
-    lines = [f"# Study {study.get('study', '')}: CFD-DEM erosion of the sudden contraction", "",
-             "Cheng et al., Materials 2018, 11, 1858, reproduced with the toolkit: "
-             "OpenFOAM liquid, LIGGGHTS particles, erosion-post analysis.", "",
-             f"{len(finished)} of {len(infos)} members finished and are aggregated here; groups: {groups}.", ""]
-    lines += metadata_section(study, infos, generated)
-    lines += convergence_section(convergence, finished)
-    lines += assumptions_section(finished)
-    lines += contacts_section(finished)
-    lines += claims_section(claims)
-    lines += depth_difference_section(claims, finished)
-    lines += confusion_section(finished)
-    lines += figures_section(figure_files, _exposures(finished))
-    lines += pictures_section(pictures)
-    lines += members_section(infos)
-    lines += skipped_section(infos)
-    lines += ["## Files", "",
-              "- `profiles/repeats_<fluid>_u<U>.csv`: per bin `<q>_n, <q>_mean, <q>_std, <q>_ci_lo, <q>_ci_hi` "
-              "for every quantity of the members' analysis/profile.csv (`_annulus`: the whole reducing wall)",
-              "- `claims/claims.csv`, `claims/claims.md`: the claims table", "- `figures/*.png`: the figures",
-              "- `pictures/<member>/`: flow.png, wall.png, erosion.png and views.py (ParaView) of one member per "
-              "group",
-              "- `members.csv`: the member table", ""]
-    return "\n".join(lines)
-
-
-HTML_STYLE = """body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.4}
-table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}th,td{border:1px solid #bbb;padding:2px 6px}
-th{background:#eee}img{max-width:100%;border:1px solid #ddd}code{background:#f4f4f4}"""
+    sections = [metadata_section(study, infos, generated), convergence_section(convergence, finished),
+                assumptions_section(finished), contacts_section(finished), claims_section(claims),
+                depth_difference_section(claims, finished), confusion_section(finished),
+                figures_section(figure_files, _exposures(finished)), pictures_section(pictures),
+                members_section(infos), skipped_section(infos)]
+    return render("report/report.md", study=study.get("study", ""), n_finished=len(finished), n_members=len(infos),
+                  groups=groups, sections=["\n".join(lines) for lines in sections if lines])
 
 
 def report_html(markdown_text: str, title: str) -> str:
     import markdown
 
     body = markdown.markdown(markdown_text, extensions=["tables"], output_format="html")
-    return (f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n"
-            f"<style>{HTML_STYLE}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n")
+    return render("report/report.html", title=title, body=body)
 
 
 def members_csv(infos: Sequence[MemberInfo]) -> str:

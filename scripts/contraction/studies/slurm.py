@@ -20,7 +20,6 @@ process-management interface Debian's Open MPI 4 speaks; ``site`` leaves it to t
 from __future__ import annotations
 
 import re
-import shlex
 import shutil
 import subprocess
 import sys
@@ -29,6 +28,7 @@ from pathlib import Path
 from ..files import atomic_write_text
 from ..steps.rundir import DONE_DIR, MEMBER_DONE, is_finished
 from .study import StudyError, read_study, require_study, study_members
+from .templates import render
 
 LAUNCHERS = ("srun", "mpirun")
 #: srun --mpi plugins the srun launcher can ask for; "site" passes none (the cluster's MpiDefault)
@@ -44,107 +44,27 @@ def check_time(option: str, text: str) -> str:
     return text
 
 
-def _q(path: Path | str) -> str:
-    return shlex.quote(str(path))
-
-
 def srun_shim(srun_mpi: str = "pmix") -> str:
     """``mpirun [-np N] [open mpi flags] CMD...`` -> ``srun --ntasks N [--mpi=TYPE] CMD...`` (in an allocation)."""
-    mpi = "" if srun_mpi == "site" else f" --mpi={srun_mpi}"
-    return """#!/bin/bash
-# mpirun -> srun inside a SLURM allocation (written by `contraction slurm --launcher srun`).
-# The member pipeline calls `mpirun [--oversubscribe] [--allow-run-as-root] -np N CMD ...`.
-n=""
-while [ $# -gt 0 ]; do
-    case "$1" in
-        -np|-n|--np|-c) n="$2"; shift 2 ;;
-        --oversubscribe|--allow-run-as-root|-oversubscribe) shift ;;
-        *) break ;;
-    esac
-done
-[ -n "$n" ] || n="${SLURM_NTASKS:-1}"
-echo "slurm/bin/mpirun: srun --ntasks=$n@MPI@ $*" >&2
-exec srun --ntasks="$n" --nodes=1-"${SLURM_JOB_NUM_NODES:-1}" --cpus-per-task=1@MPI@ "$@"
-""".replace("@MPI@", mpi)
+    return render("slurm/mpirun", mpi="" if srun_mpi == "site" else f" --mpi={srun_mpi}")
 
 
 def members_sbatch(study: str, slurm_dir: Path, n_members: int, np: int, time_limit: str, partition: str | None,
                    launcher: str, max_parallel: int, python: str) -> str:
-    array = f"1-{n_members}" + (f"%{max_parallel}" if max_parallel > 0 else "")
-    lines = [
-        "#!/bin/bash",
-        f"#SBATCH --job-name={study}-members",
-        f"#SBATCH --array={array}",
-        f"#SBATCH --ntasks={np}",
-        "#SBATCH --cpus-per-task=1",
-        f"#SBATCH --time={time_limit}",
-        f"#SBATCH --output={slurm_dir / 'logs'}/member-%A_%a.out",
-    ]
-    if partition:
-        lines.append(f"#SBATCH --partition={partition}")
-    lines += [
-        f"# study {study}: {n_members} member(s), each `contraction member` on {np} MPI rank(s) via {launcher}.",
-        "# A member already finished exits at once; an interrupted one resumes from its last write.",
-        "set -euo pipefail",
-        f"cd {_q(ROOT)}",
-        f"member_dir=$(sed -n \"${{SLURM_ARRAY_TASK_ID}}p\" {_q(slurm_dir / 'members.txt')})",
-        "[ -n \"$member_dir\" ] || { echo \"no member for array index $SLURM_ARRAY_TASK_ID\" >&2; exit 1; }",
-        f"if [ -f \"$member_dir/{DONE_DIR}/{MEMBER_DONE}\" ]; then echo \"$member_dir: finished before\"; exit 0; fi",
-    ]
-    if launcher == "srun":
-        lines.append(f"export PATH={_q(slurm_dir / 'bin')}:\"$PATH\"")
-    lines += [
-        f"exec {_q(python)} -m contraction.cli member --run-dir \"$member_dir\" --np {np}",
-        "",
-    ]
-    return "\n".join(lines)
+    return render("slurm/members.sbatch", study=study, n_members=n_members, np=np, time_limit=time_limit,
+                  partition=partition, launcher=launcher, python=python, root=ROOT, logs=slurm_dir / "logs",
+                  array=f"1-{n_members}" + (f"%{max_parallel}" if max_parallel > 0 else ""),
+                  members_txt=slurm_dir / "members.txt", bin=slurm_dir / "bin", done_marker=f"{DONE_DIR}/{MEMBER_DONE}")
 
 
 def report_sbatch(study: str, slurm_dir: Path, runs_dir: Path, time_limit: str, partition: str | None,
                   python: str) -> str:
-    lines = [
-        "#!/bin/bash",
-        f"#SBATCH --job-name={study}-report",
-        "#SBATCH --ntasks=1",
-        f"#SBATCH --time={time_limit}",
-        f"#SBATCH --output={slurm_dir / 'logs'}/report-%j.out",
-    ]
-    if partition:
-        lines.append(f"#SBATCH --partition={partition}")
-    lines += [
-        f"# aggregation of study {study}: runs after the member array (afterany), whatever the members' outcome.",
-        "set -euo pipefail",
-        f"cd {_q(ROOT)}",
-        f"exec {_q(python)} -m contraction.cli report --study {shlex.quote(study)} --runs-dir {_q(runs_dir)}",
-        "",
-    ]
-    return "\n".join(lines)
+    return render("slurm/report.sbatch", study=study, time_limit=time_limit, partition=partition, python=python,
+                  root=ROOT, logs=slurm_dir / "logs", runs_dir=runs_dir)
 
 
 def submit_sh(study: str, n_members: int) -> str:
-    if n_members == 0:
-        return f"""#!/bin/bash
-# Submit study {study}: every member has finished, so only the report job.
-set -euo pipefail
-cd "$(dirname "$0")"
-command -v sbatch >/dev/null || {{ echo "submit.sh: sbatch not found: run this on the cluster's login node" >&2; exit 1; }}
-mkdir -p logs
-report=$(sbatch --parsable report.sbatch)
-report=${{report%%;*}}
-echo "study {study}: every member finished before; report job $report"
-"""
-    return f"""#!/bin/bash
-# Submit study {study}: the member array ({n_members} tasks), then the report once the array has ended.
-set -euo pipefail
-cd "$(dirname "$0")"
-command -v sbatch >/dev/null || {{ echo "submit.sh: sbatch not found: run this on the cluster's login node" >&2; exit 1; }}
-mkdir -p logs
-array=$(sbatch --parsable members.sbatch)
-array=${{array%%;*}}
-report=$(sbatch --parsable --dependency=afterany:"$array" report.sbatch)
-report=${{report%%;*}}
-echo "study {study}: member array job $array ({n_members} tasks), report job $report (after the array)"
-"""
+    return render("slurm/submit.sh", study=study, n_members=n_members)
 
 
 def write_slurm(runs_dir: Path, study: str, *, np: int | None = None, time_limit: str = "04:00:00",

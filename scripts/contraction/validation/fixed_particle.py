@@ -16,22 +16,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
+from ..steps.coupling_output import read_diagnostics
 from ..steps.foamrun import run_foam
 from .coupled_box import prepare_box_case
 from .settling import SettlingSpec, template_values
-
-
-def read_diagnostics(path: str | Path) -> pd.DataFrame:
-    """couplingDiagnostics.dat by column name (its header line names the columns)."""
-    path = Path(path)
-    with path.open() as fh:
-        header = fh.readline()
-    if not header.startswith("#"):
-        raise ValueError(f"{path}: no header line naming the columns")
-    names = header[1:].split()
-    return pd.read_csv(path, sep=r"\s+", comment="#", names=names, header=None)
 
 
 @dataclass(frozen=True)

@@ -11,9 +11,9 @@ import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-import numpy as np
 
 from ..steps.flow_analysis import read_last_value
+from ..steps.coupling_output import read_diagnostics
 from ..steps.foamrun import run_foam
 from .coupled_box import prepare_box_case
 
@@ -86,8 +86,8 @@ def run_packed_bed(s: PackedBedSpec, run_dir: str | Path) -> dict:
     cfd = prepare_box_case("packedBed", template_values(s), run_dir, s.np)
     run_foam("couplingFoam", cfd, np=s.np)
 
-    diag = np.loadtxt(cfd / "postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
-    n_particles = int(diag[-1, 1])
+    diag = read_diagnostics(cfd)
+    n_particles = int(diag["nTotal"].iloc[-1])
     vp = math.pi * s.d**3 / 6
     eps = 1 - n_particles * vp / (s.width**2 * s.bed_height)
     dp = (read_last_value(next((cfd / "postProcessing/bottomPressure").glob("*/surfaceFieldValue.dat")))

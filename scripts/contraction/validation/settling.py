@@ -16,6 +16,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from ..config.caseconfig import DDT_ALPHA_FORMS, DEPOSIT_MODELS, VOID_FRACTION_MODELS
+from ..steps.coupling_output import read_diagnostics
 from ..steps.foamrun import run_foam
 from .coupled_box import prepare_box_case
 from .drag_laws import DRAG_LAWS, drag_coefficient_K
@@ -133,7 +134,6 @@ def run_settling(s: SettlingSpec, run_dir: str | Path) -> dict:
     cfd = prepare_settling(s, run_dir)
     run_foam("couplingFoam", cfd, np=s.np)
     t, z, vz = read_trajectory(Path(run_dir))
-    diag = np.loadtxt(cfd / "postProcessing/coupling/couplingDiagnostics.dat", comments="#", ndmin=2)
-    alpha = float(diag[-1, 4])          # the particle's cell (one particle, equal cells)
+    alpha = float(read_diagnostics(cfd)["alphaMin"].iloc[-1])    # the particle's cell (one particle, equal cells)
     return {"t": t, "z": z, "v": -vz, "alpha": alpha, "v_terminal": terminal_velocity(s, alpha),
             "spec": asdict(s), "run_dir": Path(run_dir)}
