@@ -64,3 +64,20 @@ def test_missing_dem_input(tmp_path):
     cfd = prepare_settling(SPEC, tmp_path / "run")
     (cfd.parent / "DEM" / "in.liggghts").unlink()
     _expect_stop(cfd, "DEM input", "not found")
+
+
+@pytest.mark.parametrize("value, words", [
+    ("(drag Magnus)", ("unknown force model Magnus in forceModels", "allowed", "Archimedes", "pressureGradient")),
+    ("(drag drag)", ("force model drag listed twice in forceModels",)),
+    ("()", ("forceModels is empty", "allowed")),
+])
+def test_bad_force_model_list(tmp_path, value, words):
+    cfd = prepare_settling(SPEC, tmp_path / "run")
+    _set(cfd, "constant/couplingProperties", "forceModels", value)
+    _expect_stop(cfd, *words)
+
+
+def test_the_old_force_switches_are_refused_with_the_new_key(tmp_path):
+    cfd = prepare_settling(SPEC, tmp_path / "run")
+    _set(cfd, "constant/couplingProperties", "buoyancy", "true")
+    _expect_stop(cfd, "buoyancy is replaced by the list forceModels")

@@ -195,13 +195,12 @@ def analyze_run(run_dir: Path | str, params: AnalysisParams) -> RunAnalysis:
     return analyze_inputs(inputs, params)
 
 
-def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
-    config = inputs.config
-    warnings = list(inputs.warnings)
-    classes = contact_classes(inputs.impacts, config)
+def _split_contacts(inputs: RunInputs, warnings: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """(every contact with its class, the reducing wall's impacts, its landings). Landings (re-contacts after a
+    short hop) are no impacts of their own: they are counted per bin, nothing else."""
+    classes = contact_classes(inputs.impacts, inputs.config)
     everything = pd.concat([inputs.impacts.reset_index(drop=True), classes], axis=1)
     on_wall = select_wall(everything)
-    # landings (re-contacts after a short hop) are no impacts of their own: counted per bin, nothing else
     landings = on_wall.loc[on_wall["contact_class"].to_numpy() == "landing"].reset_index(drop=True)
     wall = on_wall.loc[on_wall["contact_class"].to_numpy() != "landing"].reset_index(drop=True)
     if wall.empty:
@@ -209,13 +208,14 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
             f"no impact on the reducing wall ({len(inputs.impacts)} on other walls): the analysis is a result of "
             "zero counts and zero erosion depth; the per-impact means (velocities, loss rates, crater depths) are "
             "empty, having no impact to average")
-    d = config.particles.d
-    mass = params.particle_mass if params.particle_mass is not None else sphere_mass(d, config.particles.rho)
-    kin, normals, v_out = impact_kinematics(wall, config, params, mass)
-    rows = pd.concat([wall[["id", "layer", "tri", "t_on", "t_off", "t_b", "x", "y", "z", "contact_class",
-                            "duration_s", "flight_s", "first_contact", "hertz_time_s", "path"]], kin], axis=1)
+    return everything, wall, landings
 
-    # -- interference on leader rows
+
+def _interference(rows: pd.DataFrame, wall: pd.DataFrame, normals: np.ndarray, v_out: np.ndarray,
+                  inputs: RunInputs, params: AnalysisParams, mass: float, warnings: list[str]) -> tuple[np.ndarray, dict]:
+    """The leaders' pairs with their followers (Eq. 26 and the Walton decay, Eq. 14-17) into ``rows``; returns the
+    leader mask and the snapshot search's counts."""
+    config = inputs.config
     lead_layer, follow_layer = leader_and_follower_layers(config)
     is_leader = rows["layer"].to_numpy() == lead_layer
     li = np.flatnonzero(is_leader)
@@ -223,11 +223,11 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
         ids=rows["id"].to_numpy()[li], t_on=rows["t_on"].to_numpy(dtype=float)[li],
         x=wall[["x", "y", "z"]].to_numpy(dtype=float)[li], n=normals[li],
         v_in=wall[["vx_in", "vy_in", "vz_in"]].to_numpy(dtype=float)[li], v_out=v_out[li],
-        w_out=wall[["wx_b", "wy_b", "wz_b"]].to_numpy(dtype=float)[li], te=kin["te_s"].to_numpy()[li],
+        w_out=wall[["wx_b", "wy_b", "wz_b"]].to_numpy(dtype=float)[li], te=rows["te_s"].to_numpy()[li],
         stay=(wall["t_off"].to_numpy(dtype=float) - wall["t_on"].to_numpy(dtype=float))[li],
     )
     iparams = InterferenceParams(
-        d=d, mass=mass, en=config.materials.e_pp, et0=params.et0, mu=config.materials.mu_pp,
+        d=config.particles.d, mass=mass, en=config.materials.e_pp, et0=params.et0, mu=config.materials.mu_pp,
         release_height=params.release_height, snapshot_tolerance=params.snapshot_tolerance,
         neighbours=params.neighbours, normal_mode=params.collision_normal,
     )
@@ -244,8 +244,14 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
         rows[col] = _scatter(pairs[col], li, len(rows))
     rows["te_tr"] = rows["te_s"] / rows["tr_s"]
     rows["role"] = np.where(is_leader, "leader", "other")
+    return is_leader, search
 
-    # -- follower impacts of the pairs
+
+def _cluster_impacts(rows: pd.DataFrame, mass: float, d: float, params: AnalysisParams
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """The followers' impacts of the pairs: a clustered pair's follower hits with the decayed velocity
+    (lambda, Eq. 17) and its crater (Eq. 21) is cluster-updated; returns (rows with a partner, their follower
+    impact's row or -1)."""
     has_pair = np.flatnonzero(rows["partner_id"].notna().to_numpy())
     rows["leader_id"] = pd.arrays.IntegerArray(np.zeros(len(rows), np.int64), np.ones(len(rows), bool))
     rows["cluster_impact"] = False
@@ -274,40 +280,47 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
     alpha_c = np.radians(rows["angle_cluster_deg"].to_numpy())
     speed_c = rows["speed_cluster"].to_numpy()
     rows["crater_cluster_um"] = crater_depth(mass, speed_c * np.sin(alpha_c), d, params.crater_pressure) * 1e6
+    return has_pair, follow_row
 
-    # -- recorded collisions and patterns (pairs)
+
+def _recorded_collisions(rows: pd.DataFrame, collisions: pd.DataFrame | None, has_pair: np.ndarray,
+                         follow_row: np.ndarray) -> None:
+    """Whether the DEM recorded a collision of each pair before the follower's impact, and its pattern."""
     rows["recorded_collision"] = pd.arrays.BooleanArray(np.zeros(len(rows), bool), np.ones(len(rows), bool))
     rows["pattern"] = np.full(len(rows), None, dtype=object)
     rows["second_speed"] = np.nan
     rows["second_angle_deg"] = np.nan
-    if inputs.collisions is not None and has_pair.size:
-        t0 = rows["t_on"].to_numpy()[has_pair]
-        t_end = np.where(follow_row[has_pair] >= 0, rows["t_on"].to_numpy()[np.maximum(follow_row[has_pair], 0)], np.inf)
-        ids_i = rows["id"].to_numpy()[has_pair]
-        ids_j = rows["partner_id"].to_numpy(dtype=np.int64, na_value=-1)[has_pair]
-        t_col = coll.first_recorded_collision(inputs.collisions, ids_i, ids_j, t0, t_end)
-        pat = coll.classify_patterns(rows[["id", "t_on", "speed_in", "angle_deg"]], ids_i, ids_j, t_col)
-        rows.loc[has_pair, "recorded_collision"] = np.isfinite(t_col)
-        rows.loc[has_pair, "pattern"] = pat["pattern"].to_numpy()
-        rows.loc[has_pair, "second_speed"] = pat["second_speed"].to_numpy()
-        rows.loc[has_pair, "second_angle_deg"] = pat["second_angle_deg"].to_numpy()
+    if collisions is None or not has_pair.size:
+        return
+    t0 = rows["t_on"].to_numpy()[has_pair]
+    t_end = np.where(follow_row[has_pair] >= 0, rows["t_on"].to_numpy()[np.maximum(follow_row[has_pair], 0)], np.inf)
+    ids_i = rows["id"].to_numpy()[has_pair]
+    ids_j = rows["partner_id"].to_numpy(dtype=np.int64, na_value=-1)[has_pair]
+    t_col = coll.first_recorded_collision(collisions, ids_i, ids_j, t0, t_end)
+    pat = coll.classify_patterns(rows[["id", "t_on", "speed_in", "angle_deg"]], ids_i, ids_j, t_col)
+    rows.loc[has_pair, "recorded_collision"] = np.isfinite(t_col)
+    rows.loc[has_pair, "pattern"] = pat["pattern"].to_numpy()
+    rows.loc[has_pair, "second_speed"] = pat["second_speed"].to_numpy()
+    rows.loc[has_pair, "second_angle_deg"] = pat["second_angle_deg"].to_numpy()
 
-    # -- erosion per impact, every model
+
+def _erosion_per_impact(rows: pd.DataFrame, params: AnalysisParams, d: float) -> None:
+    """Every model's mass loss per impact (kg per kg), independent and with the cluster-updated velocity."""
     context = ErosionContext(particle_diameter=d, wall=params.wall)
     alpha = np.radians(rows["angle_deg"].to_numpy())
     speed = rows["speed_in"].to_numpy()
+    alpha_c = np.radians(rows["angle_cluster_deg"].to_numpy())
+    speed_c = rows["speed_cluster"].to_numpy()
     for name in params.models:
         model = get_model(name, context)
         indep = model.mass_loss(speed, alpha)
         rows[f"er_{name}_indep"] = indep
         rows[f"er_{name}"] = np.where(rows["cluster_impact"].to_numpy(), model.mass_loss(speed_c, alpha_c), indep)
 
-    # -- wall loss scaling
-    conc, conc_src = _concentration(config, params, warnings)
-    n_rel, n_src = _released(inputs, params, warnings)
-    mdot = particle_mass_flow(conc, config.flow_rate)
-    scale = {"mass_flow": mdot, "n_released": n_rel, "exposure_time": params.exposure_time}
 
+def _profiles(rows: pd.DataFrame, landings: pd.DataFrame, config: RunConfig, params: AnalysisParams,
+              scale: dict[str, float]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The radial profiles over the sample and over the whole reducing wall (bins into ``rows``)."""
     if config.geometry.annulus_width / params.bin_width > MAX_BINS:
         raise InputError(f"parameter bin_width={params.bin_width!r} m gives "
                          f"{config.geometry.annulus_width / params.bin_width:.3g} bins over the reducing wall; "
@@ -323,10 +336,29 @@ def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
                              dur_land)
     profile_annulus = radial_profile(rows, annulus, config, params, scale, annulus.assign(L_m),
                                      annulus.assign(L_land), dur_land)
+    return profile, profile_annulus
 
-    mesh = None
-    if inputs.stl is not None:
-        mesh = triangle_map(rows, inputs.stl, params, scale)
+
+def analyze_inputs(inputs: RunInputs, params: AnalysisParams) -> RunAnalysis:
+    config = inputs.config
+    warnings = list(inputs.warnings)
+    everything, wall, landings = _split_contacts(inputs, warnings)
+    d = config.particles.d
+    mass = params.particle_mass if params.particle_mass is not None else sphere_mass(d, config.particles.rho)
+    kin, normals, v_out = impact_kinematics(wall, config, params, mass)
+    rows = pd.concat([wall[["id", "layer", "tri", "t_on", "t_off", "t_b", "x", "y", "z", "contact_class",
+                            "duration_s", "flight_s", "first_contact", "hertz_time_s", "path"]], kin], axis=1)
+    _, search = _interference(rows, wall, normals, v_out, inputs, params, mass, warnings)
+    has_pair, follow_row = _cluster_impacts(rows, mass, d, params)
+    _recorded_collisions(rows, inputs.collisions, has_pair, follow_row)
+    _erosion_per_impact(rows, params, d)
+
+    conc, conc_src = _concentration(config, params, warnings)
+    n_rel, n_src = _released(inputs, params, warnings)
+    mdot = particle_mass_flow(conc, config.flow_rate)
+    scale = {"mass_flow": mdot, "n_released": n_rel, "exposure_time": params.exposure_time}
+    profile, profile_annulus = _profiles(rows, landings, config, params, scale)
+    mesh = triangle_map(rows, inputs.stl, params, scale) if inputs.stl is not None else None
 
     summary = _summary(inputs, params, rows, search, mass, (conc, conc_src), (n_rel, n_src), mdot, len(landings))
     summary["warnings"] = warnings

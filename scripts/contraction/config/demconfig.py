@@ -140,13 +140,6 @@ def _processors(section: Section, key: str, default: str) -> str:
     return " ".join(words)
 
 
-def _boolean(section: Section, key: str, default: bool) -> bool:
-    value = section.table.get(key, default)
-    if not isinstance(value, bool):
-        raise CaseError(f"{section.source}: {section.name}.{key} = {value!r} is not a boolean; allowed: true, false")
-    return value
-
-
 def _velocity_file(s: Section, source: str) -> str:
     """release.velocity_file: a file name (relative ones from the case file's folder) that exists, or ''."""
     value = s.table.get("velocity_file", Release.velocity_file)

@@ -8,13 +8,7 @@ couplingFoam runs with the DEM folder as its working directory (``-case ../CFD``
 input's relative paths (meshes/, particles.data, post/) from there. OpenFOAM write times also write LIGGGHTS
 restart files (DEM/restart/liggghts.restart.<time>), the DEM's coupling arrays and per-atom forces at that
 moment, and flush the event tables; an interrupted run resumes from the last complete write and merges the
-tables. The resume restores the DEM's per-atom forces and torques of the write (LIGGGHTS' restart file does not
-hold them; `DEM/restart/liggghts.restart.<t>.forces`) and the coupling arrays (`forces.<t>`), so that the first
-step after it integrates exactly what the uninterrupted run integrated (the DEM state one write later is bitwise
-the same). Over a longer run it stays bitwise for most particles and within round-off for a few in the packed
-release layers (2e-13 m, 1.6e-9 of the velocities' scale on the test mesh): not yet bitwise there; the likely
-cause, not proven, is the neighbour list LIGGGHTS builds at the restart's set-up, which orders the contact-force
-sums unlike the uninterrupted run's list.
+tables (what a resume reproduces, and how closely: docs/run-directory.md, "Resuming").
 """
 
 from __future__ import annotations
@@ -59,7 +53,6 @@ def coupled_values(case: Case) -> dict[str, object]:
     assert case.dem is not None
     spec = case.dem
     num = spec.dem
-    dem = dem_template_values(case, spec, 1)
     cfd_dt = num.dt * num.coupling_every
     steps = max(1, int(math.ceil(run_steps(case) / num.coupling_every)))
     return {
@@ -73,11 +66,6 @@ def coupled_values(case: Case) -> dict[str, object]:
         "vf_bandwidth": case.coupling.averaging_width * spec.particles.d,
         "drag_model": case.coupling.drag,
         "rho_fluid": case.fluid.rho, "g_cfd": " ".join(repr(c) for c in num.gravity),
-        "layer_of_type": dem["layer_of_type"], "z_step": case.geometry.z_step,
-        "target_r_inner": case.geometry.D2 / 2, "target_r_outer": case.geometry.D1 / 2,
-        "collision_distance": spec.recorders.collision_distance,
-        "snapshot_distance": spec.recorders.snapshot_distance,
-        "snapshot_every": spec.recorders.snapshot_every,
         "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION,
         "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,
         "d": spec.particles.d,

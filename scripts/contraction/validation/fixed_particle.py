@@ -55,7 +55,7 @@ def run_fixed_particle(spec: FixedParticleSpec, run_dir: str | Path) -> dict[str
     particle-volume conservation and exchange balance."""
     s = spec.settling_spec()
     values = template_values(s)
-    values.update({"u_x": spec.flow_velocity, "interpolation": "false", "buoyancy": "false",
+    values.update({"u_x": spec.flow_velocity, "interpolation": "false", "force_models": "(drag)",
                    "sides_u_type": "slip", "bottom_u_type": "slip", "top_u_type": "slip"})
     cfd = prepare_box_case("settling", values, run_dir, s.np)
     run_foam("couplingFoam", cfd)

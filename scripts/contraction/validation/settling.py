@@ -108,7 +108,7 @@ def template_values(s: SettlingSpec) -> dict[str, object]:
         "coupling_mode": s.coupling_mode, "void_fraction_model": s.void_fraction, "alpha_min": 0.2,
         "vf_deposit": s.deposit, "vf_bandwidth": s.averaging_width * s.d,
         "ddt_alpha": s.ddt_alpha,
-        "drag_model": s.drag, "interpolation": "true", "buoyancy": "true",
+        "drag_model": s.drag, "interpolation": "true", "force_models": "(drag Archimedes)",
         "rho_fluid": s.rho_f, "gz": -s.g,
         "youngs_modulus": s.youngs_modulus, "poisson_ratio": s.poisson_ratio, "rho_particle": s.rho_p,
         "d_min": s.d,

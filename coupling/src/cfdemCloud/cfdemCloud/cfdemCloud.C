@@ -115,16 +115,10 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         readChoice(properties_, "ddtAlpha", ddtAlphaFormNames, "particleFlux")
     ),
     rhoF_(properties_.get<scalar>("rhoFluid")),
-    g_(properties_.getOrDefault<vector>("g", vector(0, 0, -9.81))),
     interpolate_(properties_.getOrDefault<bool>("interpolation", true)),
-    buoyancy_(properties_.getOrDefault<bool>("buoyancy", true)),
-    pressureGradientForce_
-    (
-        properties_.getOrDefault<bool>("pressureGradientForce", false)
-    ),
     exchange_(nullptr),
     voidFraction_(voidFractionModel::New(properties_, mesh_)),
-    drag_(dragModel::New(properties_)),
+    forces_(forceModel::NewList(properties_, mesh_)),
     search_(properties_, mesh_),
     nDemSteps_(0),
     alpha_
@@ -216,8 +210,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
     if (!voidFractionUsed())
     {
         Info<< nl << "Void fraction: not computed (alpha = 1): the liquid is "
-            << "not coupled back and the drag law " << drag_->type()
-            << " has no voidage factor";
+            << "not coupled back and no force model reads it";
     }
     Info<< nl << endl;
 }
@@ -351,10 +344,9 @@ void Foam::cfdemCloud::computeForces
         UInterp_.reset(new interpolationCellPoint<vector>(U));
     }
     const interpolationCellPoint<vector>& UInterp = UInterp_();
-    tmp<volVectorField> tgradP;
-    if (pressureGradientForce_)
+    for (forceModel& model : forces_)
     {
-        tgradP = fvc::grad(p);
+        model.correct(U, p);
     }
 
     vector drag(Zero);
@@ -374,20 +366,16 @@ void Foam::cfdemCloud::computeForces
 
         const vector uf = interpolate_ ? UInterp.interpolate(x_[i], c) : U[c];
         const vector ur = uf - v_[i];
-        const scalar K = drag_->K(d, mag(ur), alpha_[c], rhoF_, nu[c]*rhoF_);
+        const particleState s{c, d, Vp, uf, ur, alpha_[c], nu[c]*rhoF_};
+        scalar K = 0;
+        vector f(Zero);
+        for (const forceModel& model : forces_)
+        {
+            model.add(s, K, f);
+        }
 
         K_[i] = K;
         uf_[i] = uf;
-
-        vector f(Zero);
-        if (buoyancy_)
-        {
-            f -= rhoF_*Vp*g_;
-        }
-        if (pressureGradientForce_)
-        {
-            f -= rhoF_*Vp*tgradP()[c];
-        }
         fExplicit_[i] = f;
 
         drag += K*ur;

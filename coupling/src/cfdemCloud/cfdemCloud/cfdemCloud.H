@@ -12,8 +12,10 @@ Description
         3. locate each particle's cell (octree, previous cell as hint); in
            parallel each particle is owned by exactly one rank
         4. particle volume per cell -> void fraction        (voidFractionModel)
-        5. liquid velocity (interpolated) and local viscosity at the particle,
-           drag law -> implicit coefficient K               (dragModel)
+        5. liquid velocity (interpolated) and local viscosity at the particle;
+           the forces of the list forceModels (forceModel): the implicit
+           coefficient K (drag, by its dragModel law) and the explicit force
+           (Archimedes, pressureGradient)
         6. send K, u_f and the explicit force to the DEM    (dataExchange)
         7. liquid momentum source, equal and opposite to the drag:
               S = sum_p K_p (v_p - u_f,p) / V_c
@@ -47,12 +49,11 @@ Description
         couplingMode      twoWay;      // twoWay | oneWay | frozenFlow
         dataExchangeModel twoWayMPI;
         voidFractionModel divided;
-        dragModel         DallaValle;
+        forceModels       (drag Archimedes); // drag | Archimedes | pressureGradient
+        dragModel         DallaValle;   // the drag force's law
         alphaMin          0.2;
         ddtAlpha          particleFlux; // particleFlux | timeDerivative
         interpolation     true;        // cellPoint interpolation of U at the particle
-        buoyancy          true;        // Archimedes force -rho_f V_p g (explicit)
-        pressureGradientForce false;   // -V_p grad(p_rgh) (explicit)
         rhoFluid          1020;        // liquid density [kg/m3]
         g                 (0 0 -9.81);
         rayleighCheck     { youngsModulus 5e6; poissonsRatio 0.25; density 1850; maxFraction 0.3; }
@@ -76,7 +77,7 @@ SourceFiles
 
 #include "dataExchange.H"
 #include "voidFractionModel.H"
-#include "dragModel.H"
+#include "forceModel.H"
 
 namespace Foam
 {
@@ -104,14 +105,12 @@ private:
         ddtAlphaForm ddtAlphaForm_;
 
         scalar rhoF_;
-        vector g_;
         bool interpolate_;
-        bool buoyancy_;
-        bool pressureGradientForce_;
 
         autoPtr<dataExchange> exchange_;
         autoPtr<voidFractionModel> voidFraction_;
-        autoPtr<dragModel> drag_;
+        //- The forces on the particles, in couplingProperties' order
+        PtrList<forceModel> forces_;
 
         cellLocator search_;
 
@@ -199,7 +198,12 @@ public:
         //  the drag law has a voidage factor
         bool voidFractionUsed() const
         {
-            return twoWay() || drag_->usesVoidFraction();
+            bool uses = twoWay();
+            for (const forceModel& f : forces_)
+            {
+                uses = uses || f.usesVoidFraction();
+            }
+            return uses;
         }
 
         const volScalarField& alpha() const { return alpha_; }

@@ -33,7 +33,7 @@ Foam::dataExchanges::twoWayMPI::twoWayMPI
     const fileName caseDir(mesh.time().globalPath());
     fileName input(coeffs_.get<fileName>("demInput"));
     fileName log(coeffs_.getOrDefault<fileName>("demLog", "../DEM/log.liggghts"));
-    fileName screen(coeffs_.getOrDefault<fileName>("demScreen", "../DEM/screen.liggghts"));
+    fileName screen(coeffs_.getOrDefault<fileName>("demScreen", "../DEM/log.liggghts.screen"));
     if (!input.isAbsolute()) input = caseDir/input;
     if (!log.isAbsolute()) log = caseDir/log;
     if (!screen.isAbsolute()) screen = caseDir/screen;

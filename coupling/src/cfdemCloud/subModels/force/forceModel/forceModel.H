@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM erosion toolkit -- coupling library
+
+Class
+    Foam::forceModel
+
+Description
+    One force of the liquid on a particle, run-time selectable; cfdemCloud
+    sums the list named in constant/couplingProperties, in its order, as
+    CFDEMcoupling's forceModels:
+    \verbatim
+        forceModels (drag Archimedes);   // drag | Archimedes | pressureGradient
+    \endverbatim
+    A model adds to the particle's implicit coefficient K [kg/s] (the force
+    K (u_f - v_p), applied implicitly by the DEM every DEM step and returned
+    to the liquid as the momentum source) or to its explicit force f [N]
+    (held over the coupling interval).
+
+        drag              the drag law (dragModel: DallaValle, ...)       K
+        Archimedes        buoyancy -rho_f V_p g                            f
+        pressureGradient  -V_p grad(p) with p kinematic: -rho_f V_p grad p f
+
+SourceFiles
+    forceModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef forceModel_H
+#define forceModel_H
+
+#include "fvCFD.H"
+#include "autoPtr.H"
+#include "PtrList.H"
+#include "runTimeSelectionTables.H"
+
+namespace Foam
+{
+
+//- What a force model sees of one particle in its cell
+struct particleState
+{
+    label cell;
+    scalar d;          // diameter [m]
+    scalar Vp;         // volume [m3]
+    vector uf;         // liquid velocity at the particle [m/s]
+    vector ur;         // slip u_f - v_p [m/s]
+    scalar alpha;      // void fraction of the cell
+    scalar muF;        // dynamic viscosity of the liquid in the cell [Pa s]
+};
+
+
+class forceModel
+{
+protected:
+
+        const dictionary& dict_;
+        const fvMesh& mesh_;
+        //- Liquid density [kg/m3] (couplingProperties rhoFluid)
+        const scalar rhoF_;
+
+public:
+
+    TypeName("forceModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        forceModel,
+        dictionary,
+        (const dictionary& dict, const fvMesh& mesh),
+        (dict, mesh)
+    );
+
+    // Constructors
+
+        forceModel(const dictionary& dict, const fvMesh& mesh);
+
+    // Selectors
+
+        //- The model of one name
+        static autoPtr<forceModel> New
+        (
+            const word& name,
+            const dictionary& dict,
+            const fvMesh& mesh
+        );
+
+        //- The list couplingProperties' forceModels names, in its order
+        static PtrList<forceModel> NewList
+        (
+            const dictionary& dict,
+            const fvMesh& mesh
+        );
+
+    //- Destructor
+    virtual ~forceModel() = default;
+
+    // Member Functions
+
+        //- Once per coupling step, before the particles: the fields the
+        //  model needs (U and the kinematic pressure p)
+        virtual void correct(const volVectorField& U, const volScalarField& p)
+        {}
+
+        //- Add this force of one particle to its implicit coefficient K and
+        //  its explicit force f
+        virtual void add(const particleState& s, scalar& K, vector& f) const = 0;
+
+        //- Whether the model reads the local void fraction
+        virtual bool usesVoidFraction() const
+        {
+            return false;
+        }
+
+        //- One word for the log (the drag model adds its law)
+        virtual word description() const
+        {
+            return type();
+        }
+};
+
+} // End namespace Foam
+
+#endif
