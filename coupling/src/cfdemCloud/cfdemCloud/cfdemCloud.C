@@ -164,6 +164,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         mesh_,
         dimensionedVector(dimForce/dimVol, Zero)
     ),
+    restart_(mesh_.time()),
     tCfd_(0),
     tDem_(0),
     tExchange_(0),
@@ -184,21 +185,13 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
     checkTimeSteps();
     readResumeForces();
 
-    if (properties_.getOrDefault<bool>("diagnostics", true) && Pstream::master())
-    {
-        const fileName dir(mesh_.time().globalPath()/"postProcessing"/"coupling");
-        mkDir(dir);
-        diag_.reset(new OFstream(dir/"couplingDiagnostics.dat"));
-        diag_()
-            << "# time nTotal nLocated nOutside alphaMin"
-            << " dragX dragY dragZ sourceX sourceY sourceZ balanceRelErr"
-            << " intervalDriftRel particleVolumeInCells particleVolume"
-            << " tCFD_s tDEM_s tExchange_s"
-            << " liquidVolumeSource ddtAlphaMomentX ddtAlphaMomentY"
-            << " ddtAlphaMomentZ particleVolumeFluxX particleVolumeFluxY"
-            << " particleVolumeFluxZ alphaAtParticles" << nl;
-        diag_().precision(12);
-    }
+    diagnostics_.reset
+    (
+        new couplingDiagnostics
+        (
+            mesh_.time(), properties_.getOrDefault<bool>("diagnostics", true)
+        )
+    );
 
     Info<< "Coupling: " << couplingModeNames[mode_] << ", "
         << nDemSteps_ << " DEM steps of " << exchange_->demDt()
@@ -474,23 +467,12 @@ void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
         reduce(moment, sumOp<vector>());
     }
 
-    if (diag_.valid())
-    {
-        const scalar scale = max(mag(dragOnParticles_), VSMALL);
-        diag_()
-            << mesh_.time().value() << ' ' << nTotal_ << ' ' << nLocated_ << ' '
-            << nTotal_ - nLocated_ << ' ' << alphaMin << ' '
-            << dragOnParticles_.x() << ' ' << dragOnParticles_.y() << ' '
-            << dragOnParticles_.z() << ' ' << sourceOnLiquid_.x() << ' '
-            << sourceOnLiquid_.y() << ' ' << sourceOnLiquid_.z() << ' '
-            << mag(dragOnParticles_ + sourceOnLiquid_)/scale << ' '
-            << driftRel_ << ' ' << volumeInCells_ << ' ' << volumeOfParticles_ << ' '
-            << tCfd_ << ' ' << tDem_ << ' ' << tExchange_ << ' '
-            << liquidVolumeSource << ' ' << moment.x() << ' ' << moment.y()
-            << ' ' << moment.z() << ' ' << particleVolumeFlux_.x() << ' '
-            << particleVolumeFlux_.y() << ' ' << particleVolumeFlux_.z()
-            << ' ' << alphaAtParticles_ << endl;
-    }
+    diagnostics_->write
+    ({
+        mesh_.time().value(), nTotal_, nLocated_, alphaMin, dragOnParticles_, sourceOnLiquid_, driftRel_,
+        volumeInCells_, volumeOfParticles_, tCfd_, tDem_, tExchange_, liquidVolumeSource, moment,
+        particleVolumeFlux_, alphaAtParticles_
+    });
 }
 
 
@@ -518,7 +500,7 @@ void Foam::cfdemCloud::evolve
             exchange_->setForces(resumeK_, resumeUf_, resumeF_);
             const fileName restart
             (
-                restartDir()/("liggghts.restart." + resumeTime_)
+                restart_.dir()/("liggghts.restart." + resumeTime_)
             );
             if (!exchange_->restoreForces(restart))
             {
@@ -640,78 +622,18 @@ Foam::vector Foam::cfdemCloud::totalSource(const volVectorField& U) const
 }
 
 
-Foam::fileName Foam::cfdemCloud::restartDir() const
-{
-    fileName dir(mesh_.time().globalPath()/".."/"DEM"/"restart");
-    dir.clean();
-    return dir;
-}
-
-
-void Foam::cfdemCloud::writeForces(const fileName& file) const
-{
-    // full arrays: each particle's row is non-zero on its owner rank only
-    scalarField K(K_);
-    List<vector> uf(uf_), f(fExplicit_);
-    Pstream::listCombineGather(K, plusEqOp<scalar>());
-    Pstream::listCombineGather(uf, plusEqOp<vector>());
-    Pstream::listCombineGather(f, plusEqOp<vector>());
-    if (Pstream::master())
-    {
-        demCore::fileExchange::CfdForces c;
-        c.nSteps = nDemSteps_;
-        c.Ksl.assign(K.begin(), K.end());
-        c.uf.resize(3*uf.size());
-        c.f.resize(3*f.size());
-        forAll(uf, i)
-        {
-            for (direction d = 0; d < 3; ++d)
-            {
-                c.uf[3*i + d] = uf[i][d];
-                c.f[3*i + d] = f[i][d];
-            }
-        }
-        demCore::fileExchange::writeCfdForces(file, c);
-    }
-}
-
-
 void Foam::cfdemCloud::readResumeForces()
 {
-    const fileName file
-    (
-        restartDir()/("forces." + mesh_.time().timeName())
-    );
-    if (mesh_.time().value() <= 0 || !isFile(file))
+    couplingRestart::forces c;
+    if (!restart_.read(c))
     {
         return;
     }
-    demCore::fileExchange::CfdForces c;
-    try
-    {
-        c = demCore::fileExchange::readCfdForces(file);
-    }
-    catch (const std::exception& err)
-    {
-        FatalErrorInFunction << err.what() << exit(FatalError);
-    }
-    const label n = c.Ksl.size();
-    resumeK_.setSize(n, Zero);
-    resumeUf_.setSize(n, Zero);
-    resumeF_.setSize(n, Zero);
-    if (Pstream::master())
-    {
-        for (label i = 0; i < n; ++i)
-        {
-            resumeK_[i] = c.Ksl[i];
-            resumeUf_[i] = vector(c.uf[3*i], c.uf[3*i + 1], c.uf[3*i + 2]);
-            resumeF_[i] = vector(c.f[3*i], c.f[3*i + 1], c.f[3*i + 2]);
-        }
-    }
+    resumeK_.transfer(c.K);
+    resumeUf_.transfer(c.uf);
+    resumeF_.transfer(c.f);
     resume_ = true;
     resumeTime_ = mesh_.time().timeName();
-    Info<< "Resuming at time " << mesh_.time().timeName()
-        << " with the DEM forces of " << file << endl;
 }
 
 
@@ -720,16 +642,8 @@ void Foam::cfdemCloud::write()
     const Time& runTime = mesh_.time();
     if (runTime.writeTime())
     {
-        const fileName dir(restartDir());
-        exchange_->writeRestart(dir/("liggghts.restart." + runTime.timeName()));
-        try
-        {
-            writeForces(dir/("forces." + runTime.timeName()));
-        }
-        catch (const std::exception& err)
-        {
-            FatalErrorInFunction << err.what() << exit(FatalError);
-        }
+        exchange_->writeRestart(restart_.dir()/("liggghts.restart." + runTime.timeName()));
+        restart_.write(nDemSteps_, K_, uf_, fExplicit_);
     }
 }
 
@@ -739,13 +653,5 @@ void Foam::cfdemCloud::finish()
     exchange_->finish();
     Info<< "Coupling wall time: CFD " << tCfd_ << " s, DEM " << tDem_
         << " s, exchange " << tExchange_ << " s" << endl;
-    if (Pstream::master())
-    {
-        OFstream os
-        (
-            mesh_.time().globalPath()/"postProcessing"/"coupling"/"timing.dat"
-        );
-        os  << "tCFD_s " << tCfd_ << nl << "tDEM_s " << tDem_ << nl
-            << "tExchange_s " << tExchange_ << nl;
-    }
+    diagnostics_->writeTiming(tCfd_, tDem_, tExchange_);
 }

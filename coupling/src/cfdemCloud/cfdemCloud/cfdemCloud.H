@@ -78,6 +78,8 @@ SourceFiles
 #include "dataExchange.H"
 #include "voidFractionModel.H"
 #include "forceModel.H"
+#include "couplingDiagnostics.H"
+#include "couplingRestart.H"
 
 namespace Foam
 {
@@ -148,7 +150,8 @@ private:
         autoPtr<interpolationCellPoint<vector>> UInterp_;
 
         // Diagnostics
-        autoPtr<OFstream> diag_;
+        autoPtr<couplingDiagnostics> diagnostics_;
+        couplingRestart restart_;
         scalar tCfd_, tDem_, tExchange_;
         label nLocated_, nTotal_;
         vector dragOnParticles_, sourceOnLiquid_;
@@ -166,8 +169,6 @@ private:
         scalarField resumeK_;
         List<vector> resumeUf_, resumeF_;
 
-        fileName restartDir() const;
-        void writeForces(const fileName& file) const;
         void readResumeForces();
         scalar volumeOfParticles_ = 0;
         bool started_ = false;
