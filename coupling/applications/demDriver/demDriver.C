@@ -39,6 +39,7 @@ Usage
 #include <vector>
 
 #include "eventTable.H"
+#include "fileCoupledDem.H"
 #include "fileExchange.H"
 #include "liggghtsEngine.H"
 #include "particleVtkWriter.H"
@@ -182,75 +183,17 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
     }
 }
 
-//- The DEM side of twoWayFiles: the same sequence of calls as the embedded
-//  (twoWayMPI) coupling, with the arrays read from and written to files
+//- The DEM side of twoWayFiles (demCore::runFileCoupledDem) with its summary line
 void runFileCoupled(demCore::LiggghtsEngine& engine, const Options& o)
 {
-    namespace fx = demCore::fileExchange;
-    const bool recording = !o.recorders.empty();
-    const demCore::RecorderSettings settings =
-        recording ? demCore::readRecorderSettings(o.recorders) : demCore::RecorderSettings();
-    engine.file(o.input);
-    if (recording) engine.attachRecorders(settings);
-    engine.run(0);
-
-    const std::string& dir = o.coupleDir;
-    auto sendState = [&](long k)
-    {
-        fx::DemState s;
-        engine.getParticles(s.x, s.v, s.r);
-        s.dt = engine.dt();
-        if (engine.rank() == 0)
-        {
-            fx::writeDemState(fx::path(dir, "dem2cfd", k), s);
-        }
-    };
-
     const double wall0 = MPI_Wtime();
-    long k = 0;
-    sendState(k);
-    while (fx::waitFor(fx::path(dir, "cfd2dem", k), dir + "/stop", o.timeout))
-    {
-        fx::CfdForces c = fx::readCfdForces(fx::path(dir, "cfd2dem", k));
-        if (engine.rank() == 0)
-        {
-            // every CFD rank read dem2cfd.k before its master wrote cfd2dem.k
-            std::remove(fx::path(dir, "dem2cfd", k).c_str());
-        }
-        if (c.writeRestart)
-        {
-            const std::string::size_type slash = c.restartFile.rfind('/');
-            if (engine.rank() == 0 && slash != std::string::npos)
-            {
-                demCore::makeDirectories(c.restartFile.substr(0, slash));
-            }
-            MPI_Barrier(engine.comm());
-            engine.command("write_restart " + c.restartFile);
-            if (recording) engine.finishRecorders();
-        }
-        if (engine.rank() != 0)
-        {
-            // LIGGGHTS sums over the ranks: the full arrays count once
-            std::fill(c.Ksl.begin(), c.Ksl.end(), 0.0);
-            std::fill(c.uf.begin(), c.uf.end(), 0.0);
-            std::fill(c.f.begin(), c.f.end(), 0.0);
-        }
-        engine.setDrag(c.Ksl, c.uf, c.f);
-        if (k == 0)
-        {
-            engine.command("run 0 post no");
-        }
-        engine.run(c.nSteps);
-        ++k;
-        sendState(k);
-    }
-    if (recording) engine.finishRecorders();
+    const long k = demCore::runFileCoupledDem(engine, o.input, o.recorders, o.coupleDir, o.timeout);
     if (engine.rank() == 0)
     {
         std::printf
         (
             "demDriver: %ld coupling intervals through %s, %d particles, t = %.9g s, wall time %.3f s\n",
-            k, dir.c_str(), engine.nGlobal(), engine.time(), MPI_Wtime() - wall0
+            k, o.coupleDir.c_str(), engine.nGlobal(), engine.time(), MPI_Wtime() - wall0
         );
     }
 }

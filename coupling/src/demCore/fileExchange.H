@@ -228,6 +228,81 @@ inline void touch(const std::string& file)
     detail::commit(tmp, file);
 }
 
+//- The CFD side's sequence: wait for dem2cfd.k, read it (the master then
+//  removes cfd2dem.(k-1), read by every DEM rank by then), answer with
+//  cfd2dem.k and move on to interval k+1
+class CfdEndpoint
+{
+    std::string dir_;
+    double timeout_;
+    long k_ = 0;
+
+public:
+
+    CfdEndpoint(const std::string& dir, double timeoutSeconds)
+    :
+        dir_(dir), timeout_(timeoutSeconds)
+    {}
+
+    long interval() const { return k_; }
+
+    //- false when the DEM side gave up (dem.failed) instead
+    bool receiveState(DemState& s, bool master)
+    {
+        const std::string file = path(dir_, "dem2cfd", k_);
+        if (!waitFor(file, dir_ + "/dem.failed", timeout_)) return false;
+        s = readDemState(file);
+        if (master && k_ > 0) std::remove(path(dir_, "cfd2dem", k_ - 1).c_str());
+        return true;
+    }
+
+    //- The master writes cfd2dem.k; every rank moves on to interval k+1
+    void sendForces(const CfdForces& c, bool master)
+    {
+        if (master) writeCfdForces(path(dir_, "cfd2dem", k_), c);
+        ++k_;
+    }
+};
+
+
+//- The DEM side's sequence: dem2cfd.k out (rank 0), then wait for
+//  cfd2dem.k (or stop), read it (rank 0 then removes dem2cfd.k, read by
+//  every CFD rank by then) and move on to interval k+1
+class DemEndpoint
+{
+    std::string dir_;
+    double timeout_;
+    long k_ = 0;
+
+public:
+
+    DemEndpoint(const std::string& dir, double timeoutSeconds)
+    :
+        dir_(dir), timeout_(timeoutSeconds)
+    {}
+
+    long interval() const { return k_; }
+    const std::string& dir() const { return dir_; }
+
+    void sendState(const DemState& s, bool rank0)
+    {
+        if (rank0) writeDemState(path(dir_, "dem2cfd", k_), s);
+    }
+
+    //- false when the CFD side finished (stop) instead
+    bool receiveForces(CfdForces& c, bool rank0)
+    {
+        if (!waitFor(path(dir_, "cfd2dem", k_), dir_ + "/stop", timeout_)) return false;
+        c = readCfdForces(path(dir_, "cfd2dem", k_));
+        if (rank0) std::remove(path(dir_, "dem2cfd", k_).c_str());
+        ++k_;
+        return true;
+    }
+
+    //- The DEM side failed: tell the CFD side
+    void fail() const { touch(dir_ + "/dem.failed"); }
+};
+
 } // End namespace fileExchange
 } // End namespace demCore
 

@@ -17,6 +17,18 @@ namespace dataExchanges
 namespace fx = demCore::fileExchange;
 
 
+namespace
+{
+    //- The exchange folder, relative ones from the case folder
+    Foam::fileName exchangeDir(const Foam::fileName& given, const Foam::fvMesh& mesh)
+    {
+        Foam::fileName dir(given.isAbsolute() ? given : mesh.time().globalPath()/given);
+        dir.clean();
+        return dir;
+    }
+}
+
+
 Foam::dataExchanges::twoWayFiles::twoWayFiles
 (
     const dictionary& dict,
@@ -24,19 +36,14 @@ Foam::dataExchanges::twoWayFiles::twoWayFiles
 )
 :
     dataExchange(dict, mesh, typeName),
-    dir_(coeffs_.getOrDefault<fileName>("exchangeDir", "../exchange")),
+    dir_(exchangeDir(coeffs_.getOrDefault<fileName>("exchangeDir", "../exchange"), mesh)),
     timeout_(coeffs_.getOrDefault<scalar>("timeout", 600)),
-    k_(0),
+    endpoint_(dir_, timeout_),
     steps_(0),
     dt_(0),
     haveState_(false),
     restartPending_(false)
 {
-    if (!dir_.isAbsolute())
-    {
-        dir_ = mesh.time().globalPath()/dir_;
-    }
-    dir_.clean();
     if (timeout_ <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -52,20 +59,14 @@ Foam::dataExchanges::twoWayFiles::twoWayFiles
 
 void Foam::dataExchanges::twoWayFiles::readState()
 {
-    const std::string file = fx::path(dir_, "dem2cfd", k_);
     try
     {
-        if (!fx::waitFor(file, dir_/"dem.failed", timeout_))
+        fx::DemState s;
+        if (!endpoint_.receiveState(s, Pstream::master()))
         {
             FatalErrorInFunction
                 << "twoWayFiles: the DEM side stopped (" << dir_/"dem.failed"
                 << ")" << exit(FatalError);
-        }
-        fx::DemState s = fx::readDemState(file);
-        if (Pstream::master() && k_ > 0)
-        {
-            // every DEM rank read cfd2dem.(k-1) before its rank 0 wrote this file
-            rm(fileName(fx::path(dir_, "cfd2dem", k_ - 1)));
         }
         dt_ = s.dt;
         x_.swap(s.x);
@@ -89,30 +90,29 @@ void Foam::dataExchanges::twoWayFiles::runDem(label nSteps)
     }
     sendForces(nSteps);
     steps_ += nSteps;
-    ++k_;
     haveState_ = false;
 }
 
 
 void Foam::dataExchanges::twoWayFiles::sendForces(label nSteps)
 {
+    fx::CfdForces c;
     if (Pstream::master())
     {
-        fx::CfdForces c;
         c.nSteps = nSteps;
         c.writeRestart = restartPending_;
         c.restartFile = restartFile_;
         c.Ksl = Ksl_;
         c.uf = uf_;
         c.f = f_;
-        try
-        {
-            fx::writeCfdForces(fx::path(dir_, "cfd2dem", k_), c);
-        }
-        catch (const std::exception& err)
-        {
-            FatalErrorInFunction << err.what() << exit(FatalError);
-        }
+    }
+    try
+    {
+        endpoint_.sendForces(c, Pstream::master());
+    }
+    catch (const std::exception& err)
+    {
+        FatalErrorInFunction << err.what() << exit(FatalError);
     }
     restartPending_ = false;
 }
@@ -183,7 +183,6 @@ void Foam::dataExchanges::twoWayFiles::finish()
     if (restartPending_)
     {
         sendForces(0);
-        ++k_;
     }
     if (Pstream::master())
     {

@@ -28,6 +28,7 @@ Description
 #define dataExchanges_twoWayFiles_H
 
 #include "dataExchange.H"
+#include "fileExchange.H"
 
 #include <vector>
 
@@ -43,15 +44,15 @@ class twoWayFiles
     fileName dir_;
     scalar timeout_;
 
-    //- Coupling interval index (file number)
-    label k_;
+    //- The protocol's CFD side: the interval index and its files
+    demCore::fileExchange::CfdEndpoint endpoint_;
 
     //- DEM steps run so far
     label steps_;
 
     scalar dt_;
 
-    // the DEM state of interval k_ (read lazily)
+    // the DEM state of the current interval (read lazily)
     std::vector<double> x_, v_, r_;
     bool haveState_;
 
