@@ -7,14 +7,14 @@ Application
 Description
     DEM-only driver: runs a rendered LIGGGHTS input through
     demCore::LiggghtsEngine on 1..N MPI ranks with the event recorders on
-    (impacts, collisions, near-target snapshots), writes the event tables
-    (settings' outputDir, e.g. DEM/post/) and VTK of the particles at every
-    write interval. Wall meshes are dumped by the input itself
-    (dump mesh/vtk).
+    (impacts, collisions, near-target snapshots) and writes the event tables
+    (settings' outputDir, e.g. DEM/post/) at every write interval. Particle
+    frames are dumped by the input itself (liggghts-input/contraction/
+    output.in) and become VTK in the toolkit (steps/vtk_series.py).
 
 Usage
     demDriver -in <input> -steps <N> [-recorders <file>] [-writeEvery <M>]
-              [-vtk <dir>] [-screen <file>] [-log <file>] [-var <name> <value>]...
+              [-screen <file>] [-log <file>] [-var <name> <value>]...
     demDriver -in <input> -couple-files <dir> [-timeout <s>] [-recorders <file>] ...
 
     -couple-files: the DEM side of the twoWayFiles data exchange: instead of
@@ -42,7 +42,6 @@ Usage
 #include "fileCoupledDem.H"
 #include "fileExchange.H"
 #include "liggghtsEngine.H"
-#include "particleVtkWriter.H"
 #include "recorderSettingsIO.H"
 
 namespace
@@ -52,7 +51,6 @@ struct Options
 {
     std::string input;
     std::string recorders;
-    std::string vtkDir;
     std::string screen = "log.liggghts.screen";
     std::string log = "log.liggghts";
     long steps = -1;
@@ -63,7 +61,7 @@ struct Options
 };
 
 const char* const usage =
-    "usage: demDriver -in <input> -steps <N> [-recorders <file>] [-writeEvery <M>] [-vtk <dir>]"
+    "usage: demDriver -in <input> -steps <N> [-recorders <file>] [-writeEvery <M>]"
     " [-screen <file>] [-log <file>] [-var <name> <value>]...";
 
 
@@ -99,7 +97,6 @@ Options parseArguments(int argc, char** argv)
         };
         if (a == "-in") { next(); o.input = argv[++i]; }
         else if (a == "-recorders") { next(); o.recorders = argv[++i]; }
-        else if (a == "-vtk") { next(); o.vtkDir = argv[++i]; }
         else if (a == "-screen") { next(); o.screen = argv[++i]; }
         else if (a == "-log") { next(); o.log = argv[++i]; }
         else if (a == "-steps") { next(); o.steps = toSteps(a, argv[i + 1]); ++i; }
@@ -132,25 +129,7 @@ Options parseArguments(int argc, char** argv)
 }
 
 
-//- Write particle VTK (master rank) at the current step
-void writeVtk(demCore::LiggghtsEngine& engine, const std::string& dir)
-{
-    std::vector<double> x, v, r;
-    std::vector<int> type;
-    engine.getParticles(x, v, r);
-    engine.getTypes(type);
-    if (engine.rank() == 0)
-    {
-        demCore::makeDirectories(dir);
-        demCore::writeParticlesVtk
-        (
-            dir + "/particles_" + std::to_string(engine.step()) + ".vtk", engine.time(), x, v, r, type
-        );
-    }
-}
-
-
-//- The DEM-only loop: steps in chunks of writeEvery, tables and VTK at each write
+//- The DEM-only loop: steps in chunks of writeEvery, the tables at each write
 void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
 {
     const bool recording = !o.recorders.empty();
@@ -159,7 +138,6 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
     engine.file(o.input);
     if (recording) engine.attachRecorders(settings);
     engine.run(0);
-    if (!o.vtkDir.empty()) writeVtk(engine, o.vtkDir);
 
     const long chunk = o.writeEvery > 0 ? o.writeEvery : o.steps;
     long done = 0;
@@ -170,7 +148,6 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
         engine.run(n);
         done += n;
         if (recording) engine.finishRecorders();
-        if (!o.vtkDir.empty()) writeVtk(engine, o.vtkDir);
     }
     if (recording && o.steps == 0) engine.finishRecorders();
     if (engine.rank() == 0)

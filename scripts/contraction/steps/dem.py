@@ -299,7 +299,10 @@ def run_json_keys(case: Case, n_particles: int) -> dict[str, object]:
                                    "wall_contact_steps": hertz_contact_time(spec, case.flow.inlet_velocity)
                                    / spec.dem.dt},
         "cfd": {"dt": spec.dem.dt * spec.dem.coupling_every},
-        "release": asdict(rel) | {"n_particles": n_particles, "layer_planes": layer_planes(spec, case.geometry),
+        # a feed inserts particles while it runs: how many were released is not known here (null), and
+        # erosion-post counts the particles the tables saw
+        "release": asdict(rel) | {"n_particles": n_particles if rel.mode == "layers" else None,
+                                  "layer_planes": layer_planes(spec, case.geometry),
                                   "layer_types": LAYER_TYPES},
         "feed": {"concentration": rel.concentration},
         "snapshots": {"distance": spec.recorders.snapshot_distance, "every": max(spec.recorders.snapshot_every, 1)},
