@@ -1,0 +1,61 @@
+"""The references the wet-contact model (issue 15) will be held to, checked against what they were published
+with: Brenner's (1961) table of the wall correction, the near-contact expansion of Cox & Brenner (1967), the far
+field of Lorentz, and the Legendre et al. (2006) restitution fit at its defining points."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from contraction.validation.wet_contacts import (approach_velocity, brenner_correction, impact_stokes_number,
+                                                 legendre_restitution, lubrication_correction)
+
+#: Brenner 1961, Table 1: alpha = arccosh(h/a) -> lambda
+BRENNER_TABLE = {0.5: 9.2518, 1.0: 3.0361, 1.5: 1.8375, 2.0: 1.4129, 2.5: 1.2220, 3.0: 1.1253}
+
+
+@pytest.mark.parametrize("alpha, table", sorted(BRENNER_TABLE.items()))
+def test_brenner_series_reproduces_his_table(alpha, table):
+    assert brenner_correction(math.cosh(alpha)) == pytest.approx(table, abs=1e-4)
+
+
+@pytest.mark.parametrize("gap", [1e-1, 1e-2, 1e-3, 1e-4])
+def test_near_the_wall_it_joins_the_lubrication_expansion(gap):
+    # Cox & Brenner 1967: lambda = a/delta + (1/5) ln(a/delta) + 0.971 + O(delta ln delta)
+    lam = brenner_correction(1.0 + gap)
+    assert lam == pytest.approx(1 / gap + 0.2 * math.log(1 / gap) + 0.971, rel=3e-3)
+    near, _ = lubrication_correction(1.0 + gap)
+    assert lam / near == pytest.approx(1.0, abs=0.3 * gap * math.log(1 / gap) + 1.1 * gap)
+
+
+def test_far_from_the_wall_it_joins_lorentz():
+    h = np.array([10.0, 20.0, 50.0])
+    _, far = lubrication_correction(h)
+    # the next term of the far-field series is (9/8 a/h)^2
+    assert np.all(np.abs(brenner_correction(h) / far - 1) <= 1.05 * (9 / (8 * h)) ** 2)
+    assert np.all(np.diff(brenner_correction(np.linspace(1.05, 5, 40))) < 0)      # monotone in the gap
+
+
+def test_approach_velocity_is_stokes_far_away_and_vanishes_at_contact():
+    F, mu, a = 1e-6, 0.375, 3.25e-4
+    stokes = F / (6 * math.pi * mu * a)
+    assert approach_velocity(F, mu, a, 1000 * a) == pytest.approx(stokes, rel=2e-3)
+    assert approach_velocity(F, mu, a, 1.0001 * a) < 2e-4 * stokes
+
+
+def test_stokes_numbers_of_the_paper_case():
+    # the issue's figures: 0.65 mm ceramsite, 1850 kg/m3 at 1 m/s: St ~ 0.4 crosslinked (0.375 Pa s), ~5 base
+    assert impact_stokes_number(1850.0, 1.0, 0.65e-3, 0.375) == pytest.approx(0.356, rel=1e-2)
+    assert impact_stokes_number(1850.0, 1.0, 0.65e-3, 0.026) == pytest.approx(5.14, rel=1e-2)
+
+
+def test_legendre_fit():
+    assert legendre_restitution(35.0, 0.9) == pytest.approx(0.9 / math.e)
+    assert legendre_restitution(1e6, 0.9) == pytest.approx(0.9, rel=1e-4)
+    assert legendre_restitution(5.0, 0.9) < 0.9e-3                       # no rebound below St ~ 10
+    with pytest.raises(ValueError):
+        legendre_restitution(0.0, 0.9)
+    with pytest.raises(ValueError):
+        brenner_correction(1.0)
