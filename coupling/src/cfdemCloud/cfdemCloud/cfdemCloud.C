@@ -23,14 +23,6 @@ Foam::cfdemCloud::couplingModeNames
     { couplingMode::frozenFlow, "frozenFlow" },
 });
 
-const Foam::Enum<Foam::cfdemCloud::ddtAlphaForm>
-Foam::cfdemCloud::ddtAlphaFormNames
-({
-    { ddtAlphaForm::particleFlux, "particleFlux" },
-    { ddtAlphaForm::timeDerivative, "timeDerivative" },
-});
-
-
 namespace
 {
     using wallClock = std::chrono::steady_clock;
@@ -66,30 +58,6 @@ namespace
         }
         return names[name];
     }
-
-    //- The particle volume flux does not cross walls; it leaves with the
-    //  particles through the other patches
-    Foam::wordList particleFluxPatchTypes(const Foam::fvMesh& mesh)
-    {
-        Foam::wordList types
-        (
-            mesh.boundary().size(),
-            Foam::zeroGradientFvPatchVectorField::typeName
-        );
-        forAll(mesh.boundary(), patchi)
-        {
-            const Foam::fvPatch& patch = mesh.boundary()[patchi];
-            if (Foam::isA<Foam::wallFvPatch>(patch))
-            {
-                types[patchi] = Foam::fixedValueFvPatchVectorField::typeName;
-            }
-            else if (Foam::polyPatch::constraintType(patch.patch().type()))
-            {
-                types[patchi] = patch.patch().type();
-            }
-        }
-        return types;
-    }
 }
 
 
@@ -110,10 +78,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         )
     ),
     mode_(readChoice(properties_, "couplingMode", couplingModeNames)),
-    ddtAlphaForm_
-    (
-        readChoice(properties_, "ddtAlpha", ddtAlphaFormNames, "particleFlux")
-    ),
+    ddtAlpha_(ddtAlphaModel::New(properties_, mesh_)),
     rhoF_(properties_.get<scalar>("rhoFluid")),
     interpolate_(properties_.getOrDefault<bool>("interpolation", true)),
     exchange_(nullptr),
@@ -128,15 +93,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         mesh_,
         dimensionedScalar("one", dimless, 1.0)
     ),
-    Js_
-    (
-        IOobject("particleVolumeFlux", mesh_.time().timeName(), mesh_,
-                 IOobject::NO_READ, IOobject::NO_WRITE),
-        mesh_,
-        dimensionedVector(dimVelocity, Zero),
-        particleFluxPatchTypes(mesh_)
-    ),
-    ddtAlpha_
+    ddtAlphaField_
     (
         IOobject("ddtAlpha", mesh_.time().timeName(), mesh_,
                  IOobject::NO_READ, IOobject::NO_WRITE),
@@ -198,7 +155,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         << " s per CFD step of " << mesh_.time().deltaTValue() << " s";
     if (twoWay())
     {
-        Info<< ", d(alpha)/dt: " << ddtAlphaFormNames[ddtAlphaForm_];
+        Info<< ", d(alpha)/dt: " << ddtAlpha_->type();
     }
     if (!voidFractionUsed())
     {
@@ -401,44 +358,9 @@ void Foam::cfdemCloud::computeForces
 
 void Foam::cfdemCloud::computeDdtAlpha(const bool first)
 {
-    if (!twoWay())
+    if (twoWay())
     {
-        return;
-    }
-    if (ddtAlphaForm_ == ddtAlphaForm::particleFlux)
-    {
-        // d(alpha)/dt = div(alpha_p u_p), the particle phase's continuity
-        Js_.primitiveFieldRef() = VUcell_/mesh_.V();
-        Js_.correctBoundaryConditions();
-        surfaceScalarField phiJ(linearInterpolate(Js_) & mesh_.Sf());
-        // particle volume leaves through the open patches, never enters
-        // (the inlet's particles are inserted inside the domain); on walls
-        // J_s = 0 already
-        for (fvsPatchScalarField& pf : phiJ.boundaryFieldRef())
-        {
-            if (!pf.coupled())
-            {
-                pf = max(pf, scalar(0));
-            }
-        }
-        ddtAlpha_ = fvc::div(phiJ);
-    }
-    else
-    {
-        // no earlier void fraction in the first step (nor after a resume):
-        // the particles were there before it
-        scalarField& ddt = ddtAlpha_.primitiveFieldRef();
-        if (first || alphaPrev_.size() != ddt.size())
-        {
-            ddt = 0;
-        }
-        else
-        {
-            ddt = (alpha_.primitiveField() - alphaPrev_)
-                /mesh_.time().deltaTValue();
-        }
-        alphaPrev_ = alpha_.primitiveField();
-        ddtAlpha_.correctBoundaryConditions();
+        ddtAlpha_->correct(ddtAlphaField_, alpha_, VUcell_, first);
     }
 }
 
@@ -454,7 +376,7 @@ void Foam::cfdemCloud::writeDiagnostics(const volVectorField& U)
     vector moment(Zero);
     if (twoWay())
     {
-        const scalarField& ddt = ddtAlpha_.primitiveField();
+        const scalarField& ddt = ddtAlphaField_.primitiveField();
         const scalarField& V = mesh_.V();
         const vectorField& C = mesh_.C().primitiveField();
         forAll(ddt, celli)
@@ -540,8 +462,7 @@ void Foam::cfdemCloud::evolve
     // the volume flux only where the continuity source is formed from it
     VUcell_.setSize
     (
-        twoWay() && ddtAlphaForm_ == ddtAlphaForm::particleFlux
-      ? mesh_.nCells() : 0
+        twoWay() && ddtAlpha_->needsVolumeFlux() ? mesh_.nCells() : 0
     );
     // the void fraction only where something uses it: the liquid (two-way)
     // or the drag law's voidage factor; otherwise alpha stays 1

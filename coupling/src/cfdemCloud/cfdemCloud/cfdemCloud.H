@@ -78,6 +78,7 @@ SourceFiles
 #include "dataExchange.H"
 #include "voidFractionModel.H"
 #include "forceModel.H"
+#include "ddtAlphaModel.H"
 #include "couplingDiagnostics.H"
 #include "couplingRestart.H"
 
@@ -93,9 +94,7 @@ public:
     static const Enum<couplingMode> couplingModeNames;
 
     //- How the continuity source d(alpha)/dt is formed (see above)
-    enum class ddtAlphaForm { particleFlux, timeDerivative };
 
-    static const Enum<ddtAlphaForm> ddtAlphaFormNames;
 
 private:
 
@@ -104,7 +103,8 @@ private:
         IOdictionary properties_;
 
         couplingMode mode_;
-        ddtAlphaForm ddtAlphaForm_;
+        //- The form of the continuity source d(alpha)/dt
+        autoPtr<ddtAlphaModel> ddtAlpha_;
 
         scalar rhoF_;
         bool interpolate_;
@@ -131,10 +131,8 @@ private:
 
         // Fields
         volScalarField alpha_;
-        //- Particle volume flux alpha_p u_p [m/s]
-        volVectorField Js_;
         //- Continuity source d(alpha)/dt [1/s] (two-way)
-        volScalarField ddtAlpha_;
+        volScalarField ddtAlphaField_;
         volScalarField Ksl_;
         volVectorField Us_;
         volVectorField fCorr_;
@@ -142,8 +140,6 @@ private:
         // Work space kept from step to step (no large allocation per step)
         scalarField Vcell_;
         vectorField VUcell_;
-        //- timeDerivative: the void fraction of the previous step
-        scalarField alphaPrev_;
         //- Cells that hold a particle this step (the source terms' support)
         labelList particleCells_;
         //- u_f interpolation: kept while the liquid does not change (frozenFlow)
@@ -210,7 +206,7 @@ public:
         const volScalarField& alpha() const { return alpha_; }
 
         //- Continuity source d(alpha)/dt of this step (zero unless two-way)
-        const volScalarField& ddtAlpha() const { return ddtAlpha_; }
+        const volScalarField& ddtAlpha() const { return ddtAlphaField_; }
         const volScalarField& Ksl() const { return Ksl_; }
         const volVectorField& Us() const { return Us_; }
 
