@@ -100,27 +100,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
         mesh_,
         dimensionedScalar(dimless/dimTime, Zero)
     ),
-    Ksl_
-    (
-        IOobject("Ksl", mesh_.time().timeName(), mesh_,
-                 IOobject::NO_READ, IOobject::AUTO_WRITE),
-        mesh_,
-        dimensionedScalar(dimDensity/dimTime, Zero)
-    ),
-    Us_
-    (
-        IOobject("Us", mesh_.time().timeName(), mesh_,
-                 IOobject::NO_READ, IOobject::AUTO_WRITE),
-        mesh_,
-        dimensionedVector(dimVelocity, Zero)
-    ),
-    fCorr_
-    (
-        IOobject("fCorr", mesh_.time().timeName(), mesh_,
-                 IOobject::NO_READ, IOobject::NO_WRITE),
-        mesh_,
-        dimensionedVector(dimForce/dimVol, Zero)
-    ),
+    momentum_(momentumCouplingModel::New(properties_, mesh_, rhoF_)),
     restart_(mesh_.time()),
     tCfd_(0),
     tDem_(0),
@@ -266,7 +246,6 @@ void Foam::cfdemCloud::computeForces
 {
     const label n = x_.size();
     const scalar pi = constant::mathematical::pi;
-    const scalarField& V = mesh_.V();
 
     K_.setSize(n);
     K_ = 0;
@@ -275,18 +254,7 @@ void Foam::cfdemCloud::computeForces
     fExplicit_.setSize(n);
     fExplicit_ = Zero;
 
-    scalarField& Ksl = Ksl_.primitiveFieldRef();
-    vectorField& Us = Us_.primitiveFieldRef();
-    vectorField& fCorr = fCorr_.primitiveFieldRef();
-    // the source fields are non-zero in the cells of the last step's
-    // particles only
-    for (const label c : particleCells_)
-    {
-        Ksl[c] = 0;
-        Us[c] = Zero;
-        fCorr[c] = Zero;
-    }
-    DynamicList<label> particleCells(n);
+    momentum_->reset();
 
     // the point values of U: once in frozenFlow, every step otherwise
     if (!UInterp_.valid() || solveLiquid())
@@ -330,23 +298,9 @@ void Foam::cfdemCloud::computeForces
 
         drag += K*ur;
 
-        particleCells.append(c);
-        Ksl[c] += K/V[c];
-        Us[c] += K*v_[i]/V[c];
-        fCorr[c] += K*(uf - U[c])/V[c];
+        momentum_->add(c, K, v_[i], uf, U[c]);
     }
-    particleCells_.transfer(particleCells);
-    inplaceUniqueSort(particleCells_);
-
-    for (const label c : particleCells_)
-    {
-        if (Ksl[c] > 0)
-        {
-            Us[c] /= Ksl[c];
-        }
-    }
-    Ksl_.correctBoundaryConditions();
-    Us_.correctBoundaryConditions();
+    momentum_->finish();
 
     reduce(drag, sumOp<vector>());
     dragOnParticles_ = drag;
@@ -516,30 +470,17 @@ void Foam::cfdemCloud::evolve
 Foam::tmp<Foam::fvVectorMatrix>
 Foam::cfdemCloud::momentumSource(volVectorField& U) const
 {
-    tmp<fvVectorMatrix> tS
-    (
-        new fvVectorMatrix(U, dimVol*dimVelocity/dimTime)
-    );
     if (twoWay())
     {
-        const dimensionedScalar rho("rho", dimDensity, rhoF_);
-        tS.ref() -= fvm::Sp(Ksl_/rho, U);
-        tS.ref() += Ksl_/rho*Us_ - fCorr_/rho;
+        return momentum_->source(U);
     }
-    return tS;
+    return tmp<fvVectorMatrix>(new fvVectorMatrix(U, dimVol*dimVelocity/dimTime));
 }
 
 
 Foam::vector Foam::cfdemCloud::totalSource(const volVectorField& U) const
 {
-    const scalarField& V = mesh_.V();
-    vector s(Zero);
-    for (const label c : particleCells_)
-    {
-        s += V[c]*(Ksl_[c]*(Us_[c] - U[c]) - fCorr_[c]);
-    }
-    reduce(s, sumOp<vector>());
-    return s;
+    return momentum_->total(U);
 }
 
 

@@ -79,6 +79,7 @@ SourceFiles
 #include "voidFractionModel.H"
 #include "forceModel.H"
 #include "ddtAlphaModel.H"
+#include "momentumCouplingModel.H"
 #include "couplingDiagnostics.H"
 #include "couplingRestart.H"
 
@@ -133,15 +134,12 @@ private:
         volScalarField alpha_;
         //- Continuity source d(alpha)/dt [1/s] (two-way)
         volScalarField ddtAlphaField_;
-        volScalarField Ksl_;
-        volVectorField Us_;
-        volVectorField fCorr_;
+        //- The liquid's momentum source from the particles' drag
+        autoPtr<momentumCouplingModel> momentum_;
 
         // Work space kept from step to step (no large allocation per step)
         scalarField Vcell_;
         vectorField VUcell_;
-        //- Cells that hold a particle this step (the source terms' support)
-        labelList particleCells_;
         //- u_f interpolation: kept while the liquid does not change (frozenFlow)
         autoPtr<interpolationCellPoint<vector>> UInterp_;
 
@@ -207,8 +205,6 @@ public:
 
         //- Continuity source d(alpha)/dt of this step (zero unless two-way)
         const volScalarField& ddtAlpha() const { return ddtAlphaField_; }
-        const volScalarField& Ksl() const { return Ksl_; }
-        const volVectorField& Us() const { return Us_; }
 
         scalar rhoFluid() const { return rhoF_; }
 
