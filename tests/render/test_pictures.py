@@ -134,3 +134,20 @@ def test_an_unknown_depth_model_is_refused(tmp_path):
     assert r.returncode == 1
     assert "erosion_map.vtk: not found (run the analyze step, or leave out the erosion view" in r.stderr
     assert not (run / "render").exists() and not list(run.glob(".render-*"))
+
+
+def test_private_x_server_accepts_connections_and_is_stopped(tmp_path):
+    # the X server contraction render gives pvbatch: its own display, accepting connections when handed over,
+    # gone (socket and lock) when the render ends; two at once get two displays
+    import socket as so
+
+    from contraction.views.pictures import virtual_display
+
+    with open(tmp_path / "log", "w") as log, virtual_display(log) as first, virtual_display(log) as second:
+        assert first != second and first.startswith(":") and second.startswith(":")
+        for display in (first, second):
+            with so.socket(so.AF_UNIX, so.SOCK_STREAM) as probe:
+                probe.connect(f"/tmp/.X11-unix/X{display[1:]}")
+    for display in (first, second):
+        assert not Path(f"/tmp/.X11-unix/X{display[1:]}").exists()
+        assert not Path(f"/tmp/.X{display[1:]}-lock").exists()

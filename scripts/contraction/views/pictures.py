@@ -28,6 +28,7 @@ import math
 import os
 import select
 import shutil
+import socket
 import subprocess
 import tempfile
 import time
@@ -313,14 +314,33 @@ def _tools() -> None:
         raise RenderError(f"{' and '.join(missing)} not found on PATH (ParaView and Xvfb: run `make setup`)")
 
 
+#: pvbatch attempts when it could not open the X server (a new Xvfb each time)
+X_ATTEMPTS = 3
+
+
+def _accepting(number: int, proc: subprocess.Popen, timeout_s: float = 10.0) -> bool:
+    """Whether the X server of display ``number`` accepts a connection on its socket within ``timeout_s``."""
+    path = f"/tmp/.X11-unix/X{number}"
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and proc.poll() is None:
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as probe:
+            try:
+                probe.connect(path)
+                return True
+            except OSError:
+                time.sleep(0.05)
+    return False
+
+
 @contextmanager
 def virtual_display(log: IO[str], timeout_s: float = 30.0) -> Iterator[str]:
-    """A private Xvfb X server for pvbatch; yields its DISPLAY. Xvfb chooses a free display number itself and
-    reports it (``-displayfd``), so renders that start at the same time never race for one (``xvfb-run -a``
-    does); the server is stopped when the block ends."""
+    """A private Xvfb X server for pvbatch; yields its DISPLAY once it accepts connections. Xvfb chooses a free
+    display number itself and reports it (``-displayfd``), so renders that start at the same time never race
+    for one (``xvfb-run -a`` does); the server is stopped when the block ends."""
     read_fd, write_fd = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1920x1080x24", "-nolisten", "tcp"], pass_fds=(write_fd,), stdout=log,
-                            stderr=log, stdin=subprocess.DEVNULL, start_new_session=True)
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1920x1080x24", "-nolisten",
+                             "tcp"], pass_fds=(write_fd,), stdout=log, stderr=log, stdin=subprocess.DEVNULL,
+                            start_new_session=True)
     os.close(write_fd)
     try:
         number = b""
@@ -331,6 +351,9 @@ def virtual_display(log: IO[str], timeout_s: float = 30.0) -> Iterator[str]:
             if not chunk:
                 raise RenderError(f"Xvfb did not start (exit {proc.poll()}); see {log.name}")
             number += chunk
+        if not _accepting(int(number), proc):
+            raise RenderError(f"Xvfb on display :{int(number)} accepts no connection (exit {proc.poll()}); "
+                              f"see {log.name}")
         yield f":{int(number)}"
     finally:
         os.close(read_fd)
@@ -344,17 +367,28 @@ def virtual_display(log: IO[str], timeout_s: float = 30.0) -> Iterator[str]:
 
 def run_views(script: Path, out: Path, log: Path) -> None:
     """pvbatch the views script on a private X server, saving the PNGs into ``out``; RenderError with the log's
-    last line on failure."""
+    last line on failure. pvbatch that could not open its X server ("bad X server connection", seen once in the
+    project's CI runs, on a server that had reported its display) is tried again on a new one, X_ATTEMPTS times
+    in all."""
     _tools()
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
     with open(log, "w") as fh:
-        with virtual_display(fh) as display:
-            try:
-                proc = subprocess.run(["pvbatch", str(script), "--save", str(out)], stdout=fh,
-                                      stderr=subprocess.STDOUT, env={**env, "DISPLAY": display},
-                                      timeout=RENDER_TIMEOUT_S, stdin=subprocess.DEVNULL)
-            except subprocess.TimeoutExpired:
-                raise RenderError(f"pvbatch did not finish within {RENDER_TIMEOUT_S} s (log: {log})") from None
+        for attempt in range(1, X_ATTEMPTS + 1):
+            start = fh.tell()
+            with virtual_display(fh) as display:
+                fh.flush()
+                try:
+                    proc = subprocess.run(["pvbatch", str(script), "--save", str(out)], stdout=fh,
+                                          stderr=subprocess.STDOUT, env={**env, "DISPLAY": display},
+                                          timeout=RENDER_TIMEOUT_S, stdin=subprocess.DEVNULL)
+                except subprocess.TimeoutExpired:
+                    raise RenderError(f"pvbatch did not finish within {RENDER_TIMEOUT_S} s (log: {log})") from None
+            fh.flush()
+            no_display = "bad X server connection" in log.read_text(errors="replace")[start:]
+            if proc.returncode == 0 or not no_display or attempt == X_ATTEMPTS:
+                break
+            fh.write(f"render: pvbatch could not open display {display}; again on a new X server "
+                     f"(attempt {attempt + 1} of {X_ATTEMPTS})\n")
     if proc.returncode != 0:
         tail = [ln for ln in log.read_text(errors="replace").splitlines() if ln.strip()][-1:] or ["(no output)"]
         raise RenderError(f"pvbatch failed (exit {proc.returncode}): {tail[0].strip()} (log: {log})")
