@@ -26,7 +26,7 @@ from .steps.dem import DemError
 from .steps.foamrun import FoamError
 from .studies.study_cli import COMMANDS as STUDY_COMMANDS
 from .studies.study_cli import add_study_commands, run_study_command
-from .views.pictures import VIEWS
+from .views import VIEWS
 
 
 def _add_case_args(p: argparse.ArgumentParser) -> None:

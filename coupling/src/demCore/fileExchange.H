@@ -228,23 +228,38 @@ inline void touch(const std::string& file)
     detail::commit(tmp, file);
 }
 
-//- The CFD side's sequence: wait for dem2cfd.k, read it (the master then
-//  removes cfd2dem.(k-1), read by every DEM rank by then), answer with
-//  cfd2dem.k and move on to interval k+1
-class CfdEndpoint
+//- What both sides of the protocol track: the exchange folder, how long to
+//  wait for the other side, and the coupling interval k (the files' number)
+class Endpoint
 {
+protected:
+
     std::string dir_;
     double timeout_;
     long k_ = 0;
 
 public:
 
-    CfdEndpoint(const std::string& dir, double timeoutSeconds)
+    Endpoint(const std::string& dir, double timeoutSeconds)
     :
         dir_(dir), timeout_(timeoutSeconds)
     {}
 
     long interval() const { return k_; }
+    const std::string& dir() const { return dir_; }
+};
+
+
+//- The CFD side's sequence: wait for dem2cfd.k, read it (the master then
+//  removes cfd2dem.(k-1), read by every DEM rank by then), answer with
+//  cfd2dem.k and move on to interval k+1
+class CfdEndpoint
+:
+    public Endpoint
+{
+public:
+
+    using Endpoint::Endpoint;
 
     //- false when the DEM side gave up (dem.failed) instead
     bool receiveState(DemState& s, bool master)
@@ -269,20 +284,12 @@ public:
 //  cfd2dem.k (or stop), read it (rank 0 then removes dem2cfd.k, read by
 //  every CFD rank by then) and move on to interval k+1
 class DemEndpoint
+:
+    public Endpoint
 {
-    std::string dir_;
-    double timeout_;
-    long k_ = 0;
-
 public:
 
-    DemEndpoint(const std::string& dir, double timeoutSeconds)
-    :
-        dir_(dir), timeout_(timeoutSeconds)
-    {}
-
-    long interval() const { return k_; }
-    const std::string& dir() const { return dir_; }
+    using Endpoint::Endpoint;
 
     void sendState(const DemState& s, bool rank0)
     {

@@ -13,7 +13,8 @@ import tempfile
 from pathlib import Path
 from typing import Mapping
 
-ROOT = Path(__file__).resolve().parents[3]
+from .. import ROOT
+
 FOAM_TEMPLATES = ROOT / "foam-templates"
 LIGGGHTS_TEMPLATES = ROOT / "liggghts-input"
 

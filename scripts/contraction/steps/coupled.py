@@ -20,14 +20,13 @@ import signal
 import subprocess
 from pathlib import Path
 
-
 from ..casegen.render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
 from ..config.caseconfig import Case
 from ..config.demconfig import MAX_RAYLEIGH_FRACTION
 from ..files import atomic_path, atomic_write_json
+from .coupling_output import read_diagnostics, read_timing
 from .dem import find_dem_driver, liggghts_error, render_dem, run_steps
 from .dem import template_values as dem_template_values
-from .coupling_output import read_diagnostics, read_timing
 from .foamrun import (
     FoamError,
     foam_env,

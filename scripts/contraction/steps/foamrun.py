@@ -9,7 +9,8 @@ import subprocess
 from pathlib import Path
 from typing import Sequence
 
-ROOT = Path(__file__).resolve().parents[3]
+from .. import ROOT
+
 # where `make setup` builds coupling/ (FOAM_USER_APPBIN / FOAM_USER_LIBBIN of the dev prefix)
 COUPLING_PLATFORM = ROOT / ".foam-dev" / "user" / "platforms" / "linux64GccDPInt32Opt"
 

@@ -25,6 +25,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from .. import ROOT
 from ..files import atomic_write_text
 from ..steps.rundir import DONE_DIR, MEMBER_DONE, is_finished
 from .study import StudyError, read_study, require_study, study_members
@@ -35,7 +36,6 @@ LAUNCHERS = ("srun", "mpirun")
 SRUN_MPI = ("pmix", "pmi2", "site")
 _TIME = re.compile(r"^(\d+-)?\d{1,3}:[0-5]\d:[0-5]\d$")
 _PARTITION = re.compile(r"^[A-Za-z0-9_.,-]+$")
-ROOT = Path(__file__).resolve().parents[3]
 
 
 def check_time(option: str, text: str) -> str:

@@ -5,12 +5,13 @@ from __future__ import annotations
 
 import shlex
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import jinja2
 
-STUDY_TEMPLATES = Path(__file__).resolve().parents[3] / "study-templates"
+from .. import ROOT
+
+STUDY_TEMPLATES = ROOT / "study-templates"
 
 
 @lru_cache(maxsize=1)

@@ -11,9 +11,8 @@ import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-
-from ..steps.flow_analysis import read_last_value
 from ..steps.coupling_output import read_diagnostics
+from ..steps.flow_analysis import read_last_value
 from ..steps.foamrun import run_foam
 from .coupled_box import prepare_box_case
 

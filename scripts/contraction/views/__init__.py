@@ -1,1 +1,4 @@
 """Pictures of a run (ParaView)."""
+
+#: the pictures `contraction render` draws (views/pictures.py)
+VIEWS = ("flow", "wall", "erosion")

@@ -41,13 +41,14 @@ import meshio
 import numpy as np
 import pandas as pd
 
+from .. import ROOT
 from ..casegen.render import render_text
 from ..steps.events import first_contact_rows
+from ..steps.foamrun import time_dirs
 from ..steps.vtk_series import particle_frames
+from . import VIEWS
 
-ROOT = Path(__file__).resolve().parents[3]
 VIEWS_TEMPLATE = ROOT / "paraview" / "contraction_views.py"
-VIEWS = ("flow", "wall", "erosion")
 #: picture size (pixels) and font size (points): readable at a report width of ~900 px
 IMAGE_SIZE = (1400, 800)
 FONT_SIZE = 22
@@ -219,16 +220,9 @@ def _read_json(path: Path, what: str) -> dict:
 
 
 def _has_velocity(case: Path) -> bool:
+    """A case with a solved velocity: U in a time directory after 0."""
     return (case / "system" / "controlDict").is_file() and any(
-        (d / "U").is_file() for d in case.iterdir() if d.is_dir() and _is_time(d.name) and d.name != "0")
-
-
-def _is_time(name: str) -> bool:
-    try:
-        float(name)
-    except ValueError:
-        return False
-    return True
+        (d / "U").is_file() for d in time_dirs(case) if d.name != "0")
 
 
 def member_inputs(run_dir: Path, depth_model: str = "paper") -> MemberInputs:
