@@ -13,7 +13,7 @@ Description
     output.in) and become VTK in the toolkit (steps/vtk_series.py).
 
 Usage
-    demDriver -in <input> -steps <N> [-recorders <file>] [-writeEvery <M>]
+    demDriver -in <input> -steps <N> [-recorders <file>] [-wet <file>] [-writeEvery <M>]
               [-screen <file>] [-log <file>] [-var <name> <value>]...
     demDriver -in <input> -couple-files <dir> [-timeout <s>] [-recorders <file>] ...
 
@@ -43,6 +43,7 @@ Usage
 #include "fileExchange.H"
 #include "liggghtsEngine.H"
 #include "recorderSettingsIO.H"
+#include "wetContactSettings.H"
 
 namespace
 {
@@ -51,6 +52,7 @@ struct Options
 {
     std::string input;
     std::string recorders;
+    std::string wet;
     std::string screen = "log.liggghts.screen";
     std::string log = "log.liggghts";
     long steps = -1;
@@ -61,7 +63,7 @@ struct Options
 };
 
 const char* const usage =
-    "usage: demDriver -in <input> -steps <N> [-recorders <file>] [-writeEvery <M>]"
+    "usage: demDriver -in <input> -steps <N> [-recorders <file>] [-wet <file>] [-writeEvery <M>]"
     " [-screen <file>] [-log <file>] [-var <name> <value>]...";
 
 
@@ -97,6 +99,7 @@ Options parseArguments(int argc, char** argv)
         };
         if (a == "-in") { next(); o.input = argv[++i]; }
         else if (a == "-recorders") { next(); o.recorders = argv[++i]; }
+        else if (a == "-wet") { next(); o.wet = argv[++i]; }
         else if (a == "-screen") { next(); o.screen = argv[++i]; }
         else if (a == "-log") { next(); o.log = argv[++i]; }
         else if (a == "-steps") { next(); o.steps = toSteps(a, argv[i + 1]); ++i; }
@@ -137,6 +140,10 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
         recording ? demCore::readRecorderSettings(o.recorders) : demCore::RecorderSettings();
     engine.file(o.input);
     if (recording) engine.attachRecorders(settings);
+    if (!o.wet.empty())
+    {
+        engine.attachWetContacts(demCore::readWetContactSettings(o.wet), settings.outputDir);
+    }
     engine.run(0);
 
     const long chunk = o.writeEvery > 0 ? o.writeEvery : o.steps;
@@ -147,9 +154,9 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
         const long n = std::min(chunk, o.steps - done);
         engine.run(n);
         done += n;
-        if (recording) engine.finishRecorders();
+        engine.finishRecorders();
     }
-    if (recording && o.steps == 0) engine.finishRecorders();
+    if (o.steps == 0) engine.finishRecorders();
     if (engine.rank() == 0)
     {
         std::printf
@@ -164,7 +171,7 @@ void runDemOnly(demCore::LiggghtsEngine& engine, const Options& o)
 void runFileCoupled(demCore::LiggghtsEngine& engine, const Options& o)
 {
     const double wall0 = MPI_Wtime();
-    const long k = demCore::runFileCoupledDem(engine, o.input, o.recorders, o.coupleDir, o.timeout);
+    const long k = demCore::runFileCoupledDem(engine, o.input, o.recorders, o.wet, o.coupleDir, o.timeout);
     if (engine.rank() == 0)
     {
         std::printf

@@ -7,12 +7,14 @@
 #include "eventTable.H"
 #include "fileExchange.H"
 #include "recorderSettingsIO.H"
+#include "wetContactSettings.H"
 
 long demCore::runFileCoupledDem
 (
     LiggghtsEngine& engine,
     const std::string& input,
     const std::string& recorderFile,
+    const std::string& wetFile,
     const std::string& exchangeDir,
     double timeoutSeconds
 )
@@ -22,6 +24,7 @@ long demCore::runFileCoupledDem
     const RecorderSettings settings = recording ? readRecorderSettings(recorderFile) : RecorderSettings();
     engine.file(input);
     if (recording) engine.attachRecorders(settings);
+    if (!wetFile.empty()) engine.attachWetContacts(readWetContactSettings(wetFile), settings.outputDir);
     engine.run(0);
 
     fx::DemEndpoint endpoint(exchangeDir, timeoutSeconds);
@@ -47,7 +50,7 @@ long demCore::runFileCoupledDem
             }
             MPI_Barrier(engine.comm());
             engine.command("write_restart " + c.restartFile);
-            if (recording) engine.finishRecorders();
+            engine.finishRecorders();
         }
         if (!rank0)
         {
@@ -64,6 +67,6 @@ long demCore::runFileCoupledDem
         engine.run(c.nSteps);
         sendState();
     }
-    if (recording) engine.finishRecorders();
+    engine.finishRecorders();
     return endpoint.interval();
 }

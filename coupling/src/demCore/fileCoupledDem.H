@@ -21,12 +21,14 @@ namespace demCore
 
 //- Run the DEM input, then one coupling interval per cfd2dem file until the
 //  CFD side says stop; the event recorders of recorderFile ("" for none)
-//  record throughout. Returns the number of coupling intervals run.
+//  record throughout, with the wet-contact model of wetFile ("" for none).
+//  Returns the number of coupling intervals run.
 long runFileCoupledDem
 (
     LiggghtsEngine& engine,
     const std::string& input,
     const std::string& recorderFile,
+    const std::string& wetFile,
     const std::string& exchangeDir,
     double timeoutSeconds
 );

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eventRecorders.H"
+#include "wetContactModel.H"
 
 #include "library.h"
 #include "library_cfd_coupling.h"
@@ -111,6 +112,7 @@ LiggghtsEngine::LiggghtsEngine
 LiggghtsEngine::~LiggghtsEngine()
 {
     recorders_.reset();
+    wet_.reset();
     if (lmp_)
     {
         LAMMPS_NS::Memory& memory = *lammps(lmp_)->memory;
@@ -349,9 +351,17 @@ void LiggghtsEngine::attachRecorders(const RecorderSettings& settings)
 }
 
 
+void LiggghtsEngine::attachWetContacts(const WetContactSettings& settings, const std::string& outputDir)
+{
+    wet_ = WetContactModel::New(lmp_, comm_, settings);
+    wetOutputDir_ = outputDir;
+}
+
+
 void LiggghtsEngine::finishRecorders()
 {
     if (recorders_) recorders_->finish();
+    if (wet_) wet_->finish(wetOutputDir_);
 }
 
 

@@ -40,6 +40,8 @@ namespace demCore
 {
 
 class EventRecorders;
+class WetContactModel;
+struct WetContactSettings;
 
 class LiggghtsEngine
 {
@@ -110,7 +112,12 @@ public:
     //- Attach the recorders (before the first run); evaluated every DEM step
     void attachRecorders(const RecorderSettings& settings);
 
-    //- Flush, merge over ranks, write the event tables atomically
+    //- Attach the wet-contact model of the settings (before the first run;
+    //  none for model "none"); its totals go to outputDir/wetContacts.json
+    void attachWetContacts(const WetContactSettings& settings, const std::string& outputDir);
+
+    //- Flush, merge over ranks, write the event tables atomically (and the
+    //  wet-contact totals)
     void finishRecorders();
 
     //- Communicator and rank
@@ -134,6 +141,8 @@ private:
     int allocatedTags_ = -1;
 
     std::unique_ptr<EventRecorders> recorders_;
+    std::unique_ptr<WetContactModel> wet_;
+    std::string wetOutputDir_;
 
     void reallocate();
     void checkRun(const char* what) const;

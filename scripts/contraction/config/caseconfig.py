@@ -251,7 +251,7 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]
 
 # ------------------------------------------------------------------------------------------- validation
 TOP_SECTIONS = {"name", "description", "geometry", "mesh", "stl", "fluid", "flow", "run", "particles", "materials",
-                "dem", "release", "recorders", "coupling"}
+                "dem", "release", "recorders", "wet", "coupling"}
 
 
 def _parse_geometry(raw: Mapping[str, Any], source: str) -> Geometry:

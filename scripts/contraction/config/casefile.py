@@ -72,6 +72,12 @@ class Section:
             raise CaseError(f"{self._where(key)} = {shown} is out of range; allowed: {lo} to {hi}")
         return value
 
+    def switch(self, key: str, default: bool) -> bool:
+        value = self.table.get(key, default)
+        if not isinstance(value, bool):
+            raise CaseError(f"{self._where(key)} = {value!r} is not a switch; allowed: true, false")
+        return value
+
     def choice(self, key: str, default: str | None, allowed: tuple[str, ...] | list[str]) -> str:
         value = self.table.get(key, default)
         if value not in allowed:

@@ -16,6 +16,7 @@ from typing import Any, Mapping
 from .casefile import CaseError, Geometry, Section, table_of
 
 RELEASE_MODES = ("layers", "feed")
+WET_MODELS = ("none", "lubrication")
 #: largest DEM step as a fraction of the Rayleigh time (above 30 % a case is refused)
 MAX_RAYLEIGH_FRACTION = 0.3
 
@@ -98,12 +99,26 @@ class Recorders:
 
 
 @dataclass(frozen=True)
+class WetContacts:
+    """The liquid film between a particle and a wall or another particle (docs/wet-contacts.md)."""
+    model: str = "none"         # none (the paper's dry contacts) | lubrication (demCore::Lubrication)
+    roughness: float = 3e-6     # gap (m) where the asperities touch: the film force is held below it, the dry
+                                # Hertz contact takes over in overlap (sintered proppant: ~1 % of the radius)
+    outer_cutoff: float = 2.0   # gap in radii (pairs: reduced radii) up to which the film force acts in full;
+                                # it fades linearly to zero at twice that gap
+    pairs: bool = True          # also between particles (the leading squeeze-film term)
+    stokes_drag: bool = False   # DEM-only runs: the liquid at rest drags every particle with Stokes' 6 pi mu a v
+                                # (validation set-ups); coupled runs take the drag from the coupling instead
+
+
+@dataclass(frozen=True)
 class DemSpec:
     particles: Particles
     materials: Materials
     dem: DemNumerics
     release: Release
     recorders: Recorders
+    wet: WetContacts = WetContacts()
 
     @property
     def rayleigh_time(self) -> float:
@@ -217,7 +232,18 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         snapshot_every=s.integer("snapshot_every", C.snapshot_every, lo=0, hi=10**9),
     )
 
-    spec = DemSpec(particles=particles, materials=materials, dem=numerics, release=release, recorders=recorders)
+    W = WetContacts()
+    s = Section(source, "wet", table_of(raw, "wet", source), set(WetContacts.__dataclass_fields__))
+    wet = WetContacts(
+        model=s.choice("model", W.model, WET_MODELS),
+        roughness=s.number("roughness", W.roughness, lo=0.0, hi=particles.radius, lo_open=False, hi_open=True),
+        outer_cutoff=s.number("outer_cutoff", W.outer_cutoff, lo=0.0, hi=100.0),
+        pairs=s.switch("pairs", W.pairs),
+        stokes_drag=s.switch("stokes_drag", W.stokes_drag),
+    )
+
+    spec = DemSpec(particles=particles, materials=materials, dem=numerics, release=release, recorders=recorders,
+                   wet=wet)
     fraction = numerics.dt / spec.rayleigh_time
     if fraction > MAX_RAYLEIGH_FRACTION:
         raise CaseError(

@@ -219,7 +219,8 @@ def run_file_coupled(case: Case, run_dir: Path) -> None:
     shutil.rmtree(exchange, ignore_errors=True)
     exchange.mkdir()
     cmd = mpirun_prefix(case.dem_np) + [str(find_dem_driver()), "-in", "in.coupled", "-couple-files",
-                                         str(exchange), "-recorders", "recorders.txt"]
+                                         str(exchange), "-recorders", "recorders.txt",
+                                         "-wet", "wetContacts.txt"]
     with open(dem / "log.demDriver", "w") as log:
         driver = subprocess.Popen(cmd, cwd=dem, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                   env=foam_env(), start_new_session=True)

@@ -275,6 +275,31 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
         "post_dir": "post", "z_step": g.z_step, "target_r_inner": g.D2 / 2, "target_r_outer": g.D1 / 2,
         "collision_distance": rec.collision_distance, "snapshot_distance": rec.snapshot_distance,
         "snapshot_every": rec.snapshot_every,
+        **wet_values(case, spec),
+    }
+
+
+def film_viscosity(fluid: Fluid) -> float:
+    """The liquid's viscosity in the wet-contact films (Pa s): a Newtonian liquid's mu; a power-law liquid's
+    mu_min, its viscosity at the films' high shear rates (v_n / delta ~ 1e3-1e6 1/s)."""
+    if fluid.mu is not None:
+        return fluid.mu
+    assert fluid.mu_min is not None
+    return fluid.mu_min
+
+
+def wet_values(case: Case, spec: DemSpec) -> dict[str, object]:
+    """Placeholders of the wet-contact model: wetContacts.txt, the ghost cut-off its pair films need on several
+    ranks (2 a + 2 outer_cutoff a* + skin, a* = a/2, with 1 % to spare), the DEM-only Stokes drag."""
+    wet, a = spec.wet, spec.particles.radius
+    on = wet.model != "none"
+    mu = film_viscosity(case.fluid)
+    ghost = 1.01 * (a * (2 + wet.outer_cutoff) + spec.dem.skin)
+    return {
+        "wet_model": wet.model, "wet_viscosity": mu, "wet_roughness": wet.roughness,
+        "wet_outer_cutoff": wet.outer_cutoff, "wet_pairs": "yes" if wet.pairs else "no",
+        "ghost_cutoff": f" cutoff {ghost!r}" if on and wet.pairs else "",
+        "stokes_gamma": 6 * math.pi * mu * a if on and wet.stokes_drag else 0.0,
     }
 
 
@@ -307,6 +332,7 @@ def run_json_keys(case: Case, n_particles: int) -> dict[str, object]:
         "feed": {"concentration": rel.concentration},
         "snapshots": {"distance": spec.recorders.snapshot_distance, "every": max(spec.recorders.snapshot_every, 1)},
         "recorders": asdict(spec.recorders),
+        "wet": asdict(spec.wet) | {"viscosity": film_viscosity(case.fluid)},
     }
 
 
@@ -383,7 +409,7 @@ def run_driver(dem_dir: Path, n_steps: int, np_: int = 1, write_every: int | Non
         launcher = mpirun_prefix(np_)
     except FoamError as err:
         raise DemError(str(err)) from None
-    cmd = launcher + [str(driver), "-in", "in.dem", "-recorders", "recorders.txt",
+    cmd = launcher + [str(driver), "-in", "in.dem", "-recorders", "recorders.txt", "-wet", "wetContacts.txt",
                                  "-steps", str(n_steps)]
     if write_every:
         cmd += ["-writeEvery", str(write_every)]

@@ -10,6 +10,7 @@
 #include "library.h"
 #include "fileExchange.H"
 #include "recorderSettingsIO.H"
+#include "wetContactSettings.H"
 
 namespace Foam
 {
@@ -72,6 +73,7 @@ Foam::dataExchanges::twoWayMPI::twoWayMPI
         );
         engine_->file(input);
 
+        std::string postDir = "post";
         if (coeffs_.found("recorders"))
         {
             // the same settings file the DEM-only driver reads; its relative
@@ -79,7 +81,18 @@ Foam::dataExchanges::twoWayMPI::twoWayMPI
             fileName settings(coeffs_.get<fileName>("recorders"));
             if (!settings.isAbsolute()) settings = caseDir/settings;
             settings.clean();
-            engine_->attachRecorders(demCore::readRecorderSettings(settings));
+            const demCore::RecorderSettings recorders = demCore::readRecorderSettings(settings);
+            postDir = recorders.outputDir;
+            engine_->attachRecorders(recorders);
+        }
+        if (coeffs_.found("wetContacts"))
+        {
+            // the wet-contact model (demCore::WetContactModel); its totals
+            // go to the recorders' folder
+            fileName settings(coeffs_.get<fileName>("wetContacts"));
+            if (!settings.isAbsolute()) settings = caseDir/settings;
+            settings.clean();
+            engine_->attachWetContacts(demCore::readWetContactSettings(settings), postDir);
         }
     }
     catch (const std::exception& err)

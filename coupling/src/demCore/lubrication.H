@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+    demCore: the DEM side of the CFD-DEM erosion toolkit (plain C++17, MPI, LIGGGHTS)
+
+Class
+    demCore::Lubrication (WetContactModel "lubrication")
+
+Description
+    The normal force of the liquid film squeezed between a particle and a
+    wall, or between two particles, as the particle's surface gap delta
+    closes or opens (docs/wet-contacts.md):
+
+    - particle-wall: the part of Brenner's (1961) exact resistance that the
+      coupling's drag (Stokes' 6 pi mu a v far from walls) does not carry,
+          F = -6 pi mu a (lambda(delta/a) - 1) v_n,
+      lambda from BrennerCorrection, v_n the velocity along the wall normal;
+    - particle-particle: the leading squeeze-film term between spheres of
+      radii a_i, a_j (reduced radius a* = a_i a_j/(a_i + a_j)),
+          F = -6 pi mu a*^2 v_n / delta,
+      v_n the normal relative velocity, equal and opposite on the two.
+
+    Both act in full for roughness <= delta <= outerCutoff x (a or a*), fade
+    linearly to zero at twice that gap, are held at their value at the
+    roughness gap below it (the asperities touch) and vanish in overlap,
+    where the dry Hertz-Mindlin contact takes over.
+
+    The force is implicit in the gap velocity: with the coefficient
+    c = F/v_n, the mass m (pairs: the reduced mass), the half-step normal
+    velocity v_n the force is evaluated at (velocity Verlet) and the other
+    forces f on the atom(s) at this stage, it is
+        F = -c u_n / (1 + c dt/m),   u_n = v_n + dt f_n/m,
+    the film force at the velocity the step ends with (backward Euler): it
+    never reverses the approach however thin the gap (c dt/m reaches ~1 at
+    the roughness gap in the crosslinked liquid; explicit, it would
+    oscillate), and under a steady force f it gives the steady v_n = f/c.
+    The fix is defined after the DEM input's fixes, so f holds the pair,
+    wall, body and coupling forces of the step.
+
+    The liquid's viscosity is the particle's (pairs: the mean of the two),
+    from the per-atom property liquidViscosity.
+
+    Pairs across ranks: each rank applies the force to its own atom, from
+    the same positions and velocities (the ghost copies), so the two forces
+    are equal and opposite to the last bit; the ghost cut-off must reach
+    2 a_max + 2 outerCutoff a*_max + skin (communicate ... cutoff).
+
+SourceFiles
+    lubrication.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCore_lubrication_H
+#define demCore_lubrication_H
+
+#include <unordered_map>
+#include <vector>
+
+#include "brennerCorrection.H"
+#include "wallSurfaces.H"
+#include "wetContactModel.H"
+
+namespace demCore
+{
+
+class Lubrication : public WetContactModel
+{
+public:
+
+    Lubrication(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const WetContactSettings& settings);
+
+    //- The film force coefficient c/(6 pi mu a) of a wall gap (lambda - 1,
+    //  faded and held as described above); 0 outside the film
+    double wallCoefficient(double gap, double radius) const;
+
+    //- The same for a pair: a*/delta (faded, held); 0 outside the film
+    double pairCoefficient(double gap, double reducedRadius) const;
+
+    //- Write outputDir/wetContacts.json: steps with a film, the work the
+    //  films did on the particles (J) and their impulse on the walls (N s)
+    virtual void finish(const std::string& outputDir);
+
+protected:
+
+    virtual void addForces(long step, int nLocal, double** fExt);
+
+private:
+
+    BrennerCorrection lambda_;
+    WallSurfaces walls_;
+    double binnedRadius_ = 0;
+
+    long lastStep_ = -1;
+    bool checkedGhosts_ = false;
+
+    // totals (this rank), over the steps evaluated once
+    double wallWork_ = 0;
+    double pairWork_ = 0;
+    double wallImpulse_[3] = {0, 0, 0};
+    long wallFilmSteps_ = 0;
+    long pairFilmSteps_ = 0;
+
+    // pair search over local and ghost atoms
+    std::unordered_map<long long, std::vector<int>> cells_;
+
+    double fade(double gap, double full) const;
+    void wallForces(int nLocal, double** fExt, bool count);
+    void pairForces(int nLocal, double** fExt, bool count);
+    void checkGhostCutoff(double maxRadius) const;
+};
+
+} // End namespace demCore
+
+#endif

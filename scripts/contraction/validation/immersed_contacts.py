@@ -1,0 +1,274 @@
+"""Validation of the wet-contact model (demCore::Lubrication) with the real demDriver in the contraction's walls:
+one particle in a liquid at rest (DEM-only, ``wet.stokes_drag``: Stokes' drag 6 pi mu a v), or two.
+
+    approach(...)          a sphere pushed onto the reducing wall by a constant force (an axial gravity): its
+                           approach speed against the gap, against Brenner's quasi-steady v = F / (6 pi mu a lambda)
+    immersed_impact(...)   a sphere launched normally onto the reducing wall: the effective restitution, the
+                           normal speeds where the film acts in full (gap outer_cutoff radii; beyond it the film
+                           force only fades out) out over in, at the impact Stokes number St = rho_p v d / (9 mu)
+                           of the speed there
+    pair_squeeze(...)      two spheres approaching head on, far from the walls, without drag: the closing speed
+                           the pair film takes, against the film's impulse, and the pair's momentum
+    restitution_curve(...) immersed impacts over a range of St (the liquid's viscosity varied at 1 m/s)
+
+The trajectories come from the snapshots table (every DEM step within snapshot_distance of the reducing wall).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+import pandas as pd
+
+from ..config.caseconfig import Case, load_case
+from ..steps.dem import Particle, render_dem, run_driver, single_impact
+from .wet_contacts import approach_velocity, brenner_correction, impact_stokes_number, legendre_restitution
+
+DEFAULT_CASE = Path(__file__).resolve().parents[3] / "cases" / "contraction" / "case.toml"
+
+#: the set-up every run shares: no gravity unless asked, the wet model on with the liquid at rest, one rank
+BASE_SET = ("dem.gravity=[0.0, 0.0, 0.0]", "wet.model='lubrication'", "wet.stokes_drag=true",
+            "recorders.snapshot_every=1", "recorders.snapshot_distance=0.004", "dem.processors='1 1 1'")
+
+
+def wet_case(*overrides: str, case_file: Path = DEFAULT_CASE) -> Case:
+    return load_case(case_file, [*BASE_SET, *overrides])
+
+
+def _track(run_dir: Path, particle_id: int = 1) -> pd.DataFrame:
+    s = pd.read_csv(run_dir / "DEM" / "post" / "snapshots.csv")
+    return s[s["id"] == particle_id].sort_values("step").reset_index(drop=True)
+
+
+def wall_gap(case: Case, z: np.ndarray) -> np.ndarray:
+    """Surface gap of a particle below the reducing wall (z = z_step, normal -z)."""
+    assert case.dem is not None
+    return case.geometry.z_step - np.asarray(z) - case.dem.particles.radius
+
+
+# --------------------------------------------------------------------------------------- approach
+@dataclass(frozen=True)
+class Approach:
+    gap_over_a: np.ndarray      # surface gap / radius at each DEM step
+    speed: np.ndarray           # approach speed (m/s)
+    brenner: np.ndarray         # Brenner's quasi-steady speed at the same gaps
+    force: float                # the constant force (N)
+    mu: float
+
+
+def approach(run_dir: Path, *, mu: float = 0.375, accel: float = 100.0, start_gap: float = 3.0,
+             dt: float = 2e-6, np_: int = 1) -> Approach:
+    """A sphere (layer I) starting at rest start_gap radii below the reducing wall, pushed onto it by the constant
+    force m accel (gravity along +z): its speed against Brenner's quasi-steady speed. Inertia is negligible when
+    the response time m / (6 pi mu a) is short against the time the speed takes to change (accel = 100 m/s2 in the
+    crosslinked liquid: < 0.5 % down to 0.05 radii)."""
+    case = wet_case(f"fluid.mu={mu!r}", f"dem.dt={dt!r}", f"dem.gravity=[0.0, 0.0, {accel!r}]")
+    assert case.dem is not None
+    p = case.dem.particles
+    a = p.radius
+    (x0, y0, _), = [q.x for q in single_impact(case.geometry, p, 90.0, 1.0, gap=start_gap * a)]
+    z0 = case.geometry.z_step - a - start_gap * a
+    particles = [Particle(1, "I", (x0, y0, z0), (0.0, 0.0, 0.0))]
+    force = p.mass * accel
+    # time to reach 0.02 radii: the quasi-steady speed integrated (with 20 % to spare)
+    gaps = np.geomspace(0.02, start_gap, 400)
+    t_end = 1.2 * np.trapezoid(1.0 / approach_velocity(force, mu, a, a + gaps * a), gaps * a)
+    steps = int(t_end / dt)
+    render_dem(case, run_dir, particles)
+    run_driver(run_dir / "DEM", steps, np_, steps)
+    tr = _track(run_dir)
+    gap = wall_gap(case, tr["z"].to_numpy()) / a
+    speed = tr["vz"].to_numpy()
+    keep = gap > 0
+    brenner = approach_velocity(force, mu, a, a + gap[keep] * a)
+    return Approach(gap[keep], speed[keep], brenner, force, mu)
+
+
+# --------------------------------------------------------------------------------------- impacts
+@dataclass(frozen=True)
+class ImmersedImpact:
+    stokes: float           # St of the approach speed where the film begins
+    restitution: float      # out over in at that gap (0: no rebound through it)
+    v_in: float
+    v_out: float
+    mu: float
+    min_gap_over_a: float   # closest approach (negative: overlap, a dry contact)
+
+
+def _crossing(gap: np.ndarray, v: np.ndarray, level: float, inward: bool) -> float | None:
+    """Speed where the gap passes level, inwards (first) or outwards (first after the closest approach),
+    interpolated linearly between the two steps around it."""
+    k_min = int(np.argmin(gap))
+    idx = range(0, k_min) if inward else range(k_min, len(gap) - 1)
+    for k in idx:
+        g0, g1 = gap[k], gap[k + 1]
+        if (inward and g0 >= level > g1) or (not inward and g0 < level <= g1):
+            f = (level - g0) / (g1 - g0)
+            return float(v[k] + f * (v[k + 1] - v[k]))
+    return None
+
+
+def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float | None = None,
+                    dt: float = 2.5e-7, extra: Sequence[str] = ()) -> ImmersedImpact:
+    """A sphere launched normally onto the reducing wall from 10 % beyond the film's reach (gap 2.2 x
+    outer_cutoff radii) in a liquid of viscosity mu at rest; the restitution is the normal speed leaving over that
+    entering where the film acts in full (gap outer_cutoff radii). dt = 2.5e-7 s resolves the Hertz contact
+    (~100 steps)."""
+    sets = [f"fluid.mu={mu!r}", f"dem.dt={dt!r}", *extra]
+    if e_pw is not None:
+        sets.append(f"materials.e_pw={e_pw!r}")
+    case = wet_case(*sets)
+    assert case.dem is not None
+    p, wet = case.dem.particles, case.dem.wet
+    a = p.radius
+    edge = 2 * wet.outer_cutoff
+    particles = single_impact(case.geometry, p, 90.0, speed, gap=1.1 * edge * a)
+    # out and back through the film, with the Stokes drag on the way: 3 x the ballistic time, at most 2 x the
+    # time the drag alone takes to stop it
+    tau = p.mass / (6 * math.pi * mu * a)
+    t_end = min(3 * 2 * 1.1 * edge * a / speed + 2e-4, 2.0 * 3 * tau + 2 * 1.1 * edge * a / speed)
+    steps = max(1000, int(t_end / dt))
+    render_dem(case, run_dir, particles)
+    run_driver(run_dir / "DEM", steps, 1, steps)
+    tr = _track(run_dir)
+    gap = wall_gap(case, tr["z"].to_numpy()) / a
+    v = tr["vz"].to_numpy()
+    v_in = _crossing(gap, v, wet.outer_cutoff, inward=True)
+    v_out = _crossing(gap, v, wet.outer_cutoff, inward=False)
+    if v_in is None:
+        # stopped by the drag before the film: St of the launch speed is far below any rebound
+        v_in = 0.0
+    e = max(0.0, -v_out / v_in) if (v_out is not None and v_in > 0) else 0.0
+    st = float(impact_stokes_number(p.rho, max(v_in, 1e-30), p.d, mu))
+    return ImmersedImpact(st, e, v_in, -(v_out or 0.0), mu, float(gap.min()))
+
+
+def viscosity_for_stokes(stokes: float, *, rho_p: float, d: float, speed: float) -> float:
+    """The viscosity that makes St = rho_p v d / (9 mu)."""
+    return rho_p * speed * d / (9.0 * stokes)
+
+
+def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | None = None,
+                      speed: float = 1.0, extra: Sequence[str] = ()) -> pd.DataFrame:
+    """Immersed impacts at the launch Stokes numbers (viscosity varied at the given speed); with the dry
+    restitution of the same set-up (no liquid: wet.model = none, no drag) as e_dry. Columns: St (at the film's
+    edge), e, e_dry, legendre (the fit at St), v_in, v_out, mu, min_gap_over_a."""
+    probe = wet_case()
+    assert probe.dem is not None
+    p = probe.dem.particles
+    dry = dry_restitution(work_dir / "dry", e_pw=e_pw, speed=speed)
+    rows = []
+    for st in stokes:
+        mu = viscosity_for_stokes(st, rho_p=p.rho, d=p.d, speed=speed)
+        r = immersed_impact(work_dir / f"St{st:g}", mu=mu, speed=speed, e_pw=e_pw, extra=extra)
+        rows.append({"St_launch": st, "St": r.stokes, "e": r.restitution, "e_dry": dry,
+                     "legendre": float(legendre_restitution(max(r.stokes, 1e-9), dry)),
+                     "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a})
+    return pd.DataFrame(rows)
+
+
+def dry_restitution(run_dir: Path, *, e_pw: float | None = None, speed: float = 1.0, dt: float = 2.5e-7) -> float:
+    """The same normal impact without liquid (wet.model = none, no drag): the dry model's own restitution."""
+    sets = ["wet.model='none'", "wet.stokes_drag=false", f"dem.dt={dt!r}"]
+    if e_pw is not None:
+        sets.append(f"materials.e_pw={e_pw!r}")
+    case = wet_case(*sets)
+    assert case.dem is not None
+    a = case.dem.particles.radius
+    particles = single_impact(case.geometry, case.dem.particles, 90.0, speed, gap=0.5 * a)
+    steps = int(3 * 0.5 * a / speed / dt) + 2000
+    render_dem(case, run_dir, particles)
+    run_driver(run_dir / "DEM", steps, 1, steps)
+    tr = _track(run_dir)
+    return float(-tr["vz"].iloc[-1] / speed)
+
+
+# --------------------------------------------------------------------------------------- pairs
+@dataclass(frozen=True)
+class PairSqueeze:
+    closing_in: float          # closing speed before the film (m/s)
+    closing_at_contact: float  # at the first step in contact (or the closest approach)
+    expected_loss: float       # the film's impulse over the reduced mass (explicit estimate)
+    momentum_drift: float      # |sum of m v| change over the run relative to m |v_i|
+    track: pd.DataFrame
+
+
+def pair_film_loss(mu: float, a: float, m: float, roughness: float, outer_cutoff: float) -> float:
+    """Closing speed two equal spheres lose through the pair film before they touch (explicit, the speed
+    changing little, from beyond the film's reach): m* dv = -c dh gives 6 pi mu a*^2 / m* (ln(outer_cutoff a* /
+    roughness) + 2 ln 2), a* = a/2, m* = m/2 (held below the roughness: +1; the linear fade from outer_cutoff a*
+    to twice that: 2 ln 2 - 1)."""
+    a_star, m_star = a / 2, m / 2
+    return 6 * math.pi * mu * a_star**2 / m_star * (math.log(outer_cutoff * a_star / roughness) + 2 * math.log(2))
+
+
+def pair_squeeze(run_dir: Path, *, mu: float = 0.01, speed: float = 0.5, np_: int = 1,
+                 dt: float = 2.5e-7) -> PairSqueeze:
+    """Two spheres (I, J) approaching head on along x at +-speed on the pipe axis 5 mm upstream of the step
+    (13 mm from the nearest wall), no drag: the film (and then the dry contact) between them only. On 2 ranks
+    (processors 2 1 1, split at x = 0) the pair straddles the ranks. They start 10 % beyond the film's reach."""
+    case = wet_case(f"fluid.mu={mu!r}", f"dem.dt={dt!r}", "wet.stokes_drag=false",
+                    f"dem.processors='{np_} 1 1'", "recorders.snapshot_distance=0.02")
+    assert case.dem is not None
+    p = case.dem.particles
+    a, wet = p.radius, case.dem.wet
+    # start 10 % beyond the film's reach (twice outer_cutoff reduced radii, a* = a/2)
+    gap0 = 1.1 * 2 * wet.outer_cutoff * a / 2
+    z = case.geometry.z_step - 0.005
+    particles = [Particle(1, "I", (-(a + gap0 / 2), 0.0, z), (speed, 0.0, 0.0)),
+                 Particle(2, "J", (a + gap0 / 2, 0.0, z), (-speed, 0.0, 0.0))]
+    # through the film and the contact and back out
+    steps = int(3 * gap0 / (2 * speed) / dt) + 2000
+    render_dem(case, run_dir, particles)
+    run_driver(run_dir / "DEM", steps, np_, steps)
+    i, j = _track(run_dir, 1), _track(run_dir, 2)
+    gap = (j["x"] - i["x"]).to_numpy() - p.d
+    closing = (i["vx"] - j["vx"]).to_numpy()
+    k = int(np.argmax(gap <= 0)) if np.any(gap <= 0) else int(np.argmin(gap))
+    mom = p.mass * (i["vx"].to_numpy() + j["vx"].to_numpy())
+    return PairSqueeze(float(closing[0]), float(closing[k]),
+                       pair_film_loss(mu, p.radius, p.mass, wet.roughness, wet.outer_cutoff),
+                       float(np.max(np.abs(mom - mom[0])) / (p.mass * speed)),
+                       pd.DataFrame({"step": i["step"], "gap": gap, "closing": closing,
+                                     "vx_i": i["vx"], "vx_j": j["vx"]}))
+
+
+# --------------------------------------------------------------------------------------- figure
+#: the launch Stokes numbers of the validation (a 1-2-5 series) and of the figure's denser curve
+TEST_STOKES = (1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
+FIGURE_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 70.0, 100.0, 200.0, 500.0, 1000.0)
+
+
+def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
+    """e against St for each curve (label -> restitution_curve table), with the Legendre et al. fit at each
+    curve's e_dry and its +-0.1 band; written to path (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=150)
+    st = np.geomspace(1.0, 2000.0, 300)
+    for (label, df), colour in zip(curves.items(), ("tab:blue", "tab:red", "tab:green")):
+        e_dry = float(df["e_dry"].iloc[0])
+        fit = legendre_restitution(st, e_dry)
+        ax.plot(st, fit, color=colour, lw=1.2, label=f"Legendre et al. 2006, e_dry = {e_dry:.2f}")
+        ax.fill_between(st, fit - 0.1, fit + 0.1, color=colour, alpha=0.12, lw=0)
+        shown = df[df["St"] > 0.5]
+        ax.plot(shown["St"], shown["e"], "o", color=colour, ms=5, label=f"toolkit, {label}")
+    ax.set_xscale("log")
+    ax.set_xlim(1.0, 2000.0)
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel("impact Stokes number St = rho_p v d / (9 mu)")
+    ax.set_ylabel("effective restitution e")
+    ax.set_title("Immersed normal impacts on the reducing wall (DEM, wet contacts)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path

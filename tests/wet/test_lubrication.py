@@ -1,0 +1,135 @@
+"""The wet-contact model (demCore::Lubrication) through the real demDriver in the contraction's walls: the approach
+of a sphere under a constant force against Brenner (1961), immersed normal impacts against the Legendre et al.
+(2006) fit, and the pair film's momentum balance on 1 and 2 ranks."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+from contraction.config.caseconfig import CaseError
+from contraction.validation import immersed_contacts as ic
+from contraction.validation.wet_contacts import brenner_correction
+
+from ..dem.conftest import case_with
+
+
+@pytest.fixture(scope="module")
+def approach(tmp_path_factory, dem_driver):
+    return ic.approach(tmp_path_factory.mktemp("approach"))
+
+
+@pytest.mark.parametrize("gap", [2.0, 1.0, 0.5, 0.2, 0.1, 0.05])
+def test_approach_speed_follows_brenner(approach, gap):
+    """Within 5 % of v = F / (6 pi mu a lambda) from 2 to 0.05 radii (measured: < 0.1 %)."""
+    k = int(np.argmin(np.abs(approach.gap_over_a - gap)))
+    assert approach.gap_over_a[k] == pytest.approx(gap, rel=1e-3)
+    assert approach.speed[k] / approach.brenner[k] == pytest.approx(1.0, abs=0.05)
+    # the film acts: the speed is Brenner's, not the free Stokes speed F / (6 pi mu a)
+    stokes = approach.speed[k] * float(brenner_correction(1.0 + approach.gap_over_a[k]))
+    assert approach.speed[k] < stokes / 1.5
+
+
+def test_approach_ends_at_the_roughness(approach):
+    """Below the roughness gap the force is held: the sphere reaches the wall (the dry contact takes over)."""
+    assert approach.gap_over_a.min() < 0.05
+    assert approach.speed[-1] > 0
+
+
+@pytest.fixture(scope="module")
+def restitution(tmp_path_factory, dem_driver):
+    return ic.restitution_curve(tmp_path_factory.mktemp("restitution"), ic.TEST_STOKES)
+
+
+def test_immersed_restitution_follows_legendre(restitution, tmp_path):
+    """The paper's wall (e_pw = 0.36): within 0.1 of e_dry exp(-35/St) for St >= 20, no rebound for St < 5."""
+    df = restitution
+    assert df["e_dry"].iloc[0] == pytest.approx(0.36, abs=0.02)
+    high = df[df["St"] >= 20]
+    low = df[df["St"] < 5]
+    assert len(high) >= 5 and len(low) >= 2
+    worst = (high["e"] - high["legendre"]).abs().max()
+    assert worst <= 0.1, df.to_string()
+    assert (low["e"] < 0.05).all(), df.to_string()
+    # it does rebound at large St, and the wet restitution stays below the dry one
+    assert high["e"].iloc[-1] > 0.3 and (df["e"] < df["e_dry"]).all()
+    png = ic.restitution_figure({"e_pw = 0.36": df}, tmp_path / "restitution.png")
+    assert png.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_pair_film_is_equal_and_opposite(tmp_path, dem_driver, np_):
+    """Two spheres closing head on without drag: the pair's momentum stays the same (the film forces are equal
+    and opposite, also when the pair straddles two ranks) and the closing speed they lose before touching is the
+    film's impulse over the reduced mass."""
+    r = ic.pair_squeeze(tmp_path / "pair", np_=np_)
+    assert r.momentum_drift < 1e-12
+    assert r.closing_in - r.closing_at_contact == pytest.approx(r.expected_loss, rel=0.02)
+    totals = json.loads((tmp_path / "pair" / "DEM" / "post" / "wetContacts.json").read_text())
+    assert totals["pair_film_steps"] > 0 and totals["pair_film_work_J"] < 0
+    assert totals["wall_film_particle_steps"] == 0
+
+
+def test_pair_film_on_two_ranks_is_the_serial_one(tmp_path, dem_driver):
+    one = ic.pair_squeeze(tmp_path / "np1", np_=1).track
+    two = ic.pair_squeeze(tmp_path / "np2", np_=2).track
+    np.testing.assert_allclose(two[["gap", "closing"]].to_numpy(), one[["gap", "closing"]].to_numpy(),
+                               rtol=0, atol=1e-15)
+
+
+def test_dry_model_is_unchanged_by_the_option(tmp_path, dem_driver):
+    """wet.model = none leaves no film: the impact is the dry one."""
+    e = ic.dry_restitution(tmp_path / "dry")
+    assert e == pytest.approx(0.36, abs=0.02)
+    assert not (tmp_path / "dry" / "DEM" / "post" / "wetContacts.json").exists()
+
+
+@pytest.mark.parametrize("override, text", [
+    ("wet.model='wet'", "wet.model = 'wet' is not known; allowed: none, lubrication"),
+    ("wet.roughness=-1e-6", "wet.roughness = -1e-06 is out of range"),
+    ("wet.roughness=0.001", "wet.roughness = 0.001 is out of range"),
+    ("wet.outer_cutoff=0", "wet.outer_cutoff = 0 is out of range"),
+    ("wet.pairs=1", "wet.pairs = 1 is not a switch; allowed: true, false"),
+    ("wet.film=1", "unknown parameter wet.film; allowed:"),
+])
+def test_bad_wet_settings_are_named(override, text):
+    with pytest.raises(CaseError, match=None) as err:
+        case_with(override)
+    assert text in str(err.value)
+
+
+def test_driver_bad_wet_settings(tmp_path, dem_driver):
+    from contraction.steps.dem import render_dem
+    render_dem(case_with("release.n_per_layer=6", "release.n_spread=0"), tmp_path)
+    dem = tmp_path / "DEM"
+    for text, message in [("model dampers\nviscosity 0.1\n", "wet-contact model 'dampers' is not known; allowed: "
+                                                               "none, lubrication"),
+                          ("model lubrication\n", "viscosity (Pa s, > 0) is required for model lubrication"),
+                          ("colour blue\n", "bad.txt:1: colour is not a wet-contact setting; allowed:"),
+                          ("model lubrication\nviscosity 0.1\nwallFiles meshes/none.stl\n",
+                           "wall STL meshes/none.stl not found")]:
+        (dem / "bad.txt").write_text(text)
+        proc = subprocess.run([str(dem_driver), "-in", "in.dem", "-steps", "10", "-recorders", "recorders.txt",
+                               "-wet", "bad.txt"], cwd=dem, capture_output=True, text=True)
+        assert proc.returncode != 0 and message in proc.stderr, proc.stderr
+        assert not (dem / "post" / "impacts.csv").exists()
+
+
+def test_ghost_cutoff_is_checked_on_two_ranks(tmp_path, dem_driver):
+    """Pair films across ranks need ghosts out to the film's reach: the toolkit's input sets it; an input
+    without it stops with the setting to use."""
+    from contraction.steps.dem import DemError, render_dem, run_driver
+    case = case_with("wet.model='lubrication'", "release.n_per_layer=6", "release.n_spread=0",
+                     "dem.processors='2 1 1'")
+    render_dem(case, tmp_path)
+    setup = (tmp_path / "DEM" / "setup.in").read_text()
+    assert "communicate     single vel yes cutoff" in setup
+    run_driver(tmp_path / "DEM", 10, 2)
+    (tmp_path / "DEM" / "setup.in").write_text(setup.replace("communicate     single vel yes cutoff",
+                                                             "communicate     single vel yes #"))
+    with pytest.raises(DemError, match="need a ghost cut-off of .* 'communicate single vel yes cutoff"):
+        run_driver(tmp_path / "DEM", 10, 2)
