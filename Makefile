@@ -33,6 +33,11 @@ DEMO_J     ?= 2
 # costs as much as 10 ms of run, and 1.6 s of frames every 2 ms would be 800 per member
 PAPER_SET  := release.arrival_factor=1.1 dem.write_every=25000 dem.vtk_every=25000
 PAPER_J    ?= 2
+# make wet: the paper's set-up (PAPER_SET) at 1.5 / 2.5 / 3.5 m/s x crosslinked / base x WET_SEEDS seeds twice: with
+# the paper's dry contacts (study wet-dry) and with the wet-contact model (study wet, its flows taken from
+# wet-dry's); the wet study's report compares the two (docs/wet-contacts.md)
+WET_SEEDS  ?= 3
+WET_J      ?= 1
 
 # Every variable that reaches a shell is checked before any command runs: letters, digits and . , _ - + = / : @ %
 # only, one word each, except the lists SET, PYTEST_ARGS, BENCH_ARGS, SCALING_ARGS (words separated by spaces) and K (a pytest
@@ -43,7 +48,7 @@ _SAFE := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J
 _drop = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
 _left = $(strip $(call _drop,$(1),$(_SAFE)))
 WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER SRUN_MPI \
-             DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO
+             DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO WET_SEEDS WET_J
 LIST_VARS := SET PYTEST_ARGS BENCH_ARGS SCALING_ARGS
 $(foreach v,$(WORD_VARS),$(if $(or $(call _left,$($(v))),$(word 2,$($(v)))),$(error make: $(v)='$($(v))': \
   allowed: one word of letters, digits and . , _ - + = / : @ %)))
@@ -54,12 +59,14 @@ _rp := )
 $(if $(call _left,$(subst $(_lp),,$(subst $(_rp),,$(K)))),$(error make: K='$(K)': allowed: a pytest -k \
   expression of letters, digits, . , _ - + = / : @ %, spaces and parentheses))
 
-.PHONY: help setup test validate bench bench-scaling demo paper convergence sweep report slurm need-study flow mesh render clean
+.PHONY: help setup test validate bench bench-scaling demo paper wet wet-validation convergence sweep report slurm need-study flow mesh render clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
 	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, coarse; its report"
+	@echo "make wet                   the paper's set-up with dry and with wet contacts (WET_SEEDS=3 seeds); the comparison"
+	@echo "make wet-validation        the wet-contact model against Brenner and Legendre et al. (DEM-only, ~1 min)"
 	@echo "make convergence           the demo's members on 4 near-wall mesh levels (ratio 1.5) x 5 seeds: runs/demo/convergence/ (~55 min)"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
@@ -124,6 +131,19 @@ paper: setup
 		-j $(PAPER_J); \
 	rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	$(CONTRACTION) report --study paper --runs-dir $(RUNS) || exit $$?; exit $$rc
+
+WET_SWEEP = $(CONTRACTION) sweep $(CASE) --runs-dir $(RUNS) --velocities 1.5,2.5,3.5 --fluids crosslinked,base \
+		--repeats $(WET_SEEDS) --preset coarse --np $(NP) $(foreach s,$(PAPER_SET) $(SET),--set $(s)) -j $(WET_J)
+wet: setup
+	@$(WET_SWEEP) --study wet-dry; rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
+	$(WET_SWEEP) --study wet --set wet.model=lubrication --set run.flow_cache=../../wet-dry/flows; \
+	rc2=$$?; [ $$rc2 -le 1 ] || exit $$rc2; \
+	$(CONTRACTION) report --study wet-dry --runs-dir $(RUNS) || exit $$?; \
+	$(CONTRACTION) report --study wet --runs-dir $(RUNS) --baseline wet-dry || exit $$?; exit $$(( rc > rc2 ? rc : rc2 ))
+
+# the wet-contact model's DEM-only validations and figures (also in make test, tests/wet/)
+wet-validation: setup
+	$(CONTRACTION) wet-validation --out $(RUNS)/wet-validation
 
 # make convergence: make demo's members (2.5 m/s, crosslinked, release 30 mm upstream, 0.06 s) on four mesh levels,
 # the near-wall region 1.5 x finer from level to level, 5 seeds each (3 leave the normal velocity's order to

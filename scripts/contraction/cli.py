@@ -78,6 +78,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="erosion model whose depth colours the erosion view (default paper; any of the run's "
                         "analysis models: paper, finnie, oka, dnv, ecrc)")
     p.add_argument("--no-particles", action="store_true", help="draw the flow, mesh and wall only")
+    p = sub.add_parser("wet-validation", help="validate the wet-contact model (DEM-only runs) and draw its figures",
+                       description="Runs the wet-contact model's validations with demDriver in the contraction's "
+                                   "walls (docs/wet-contacts.md): a sphere pushed onto the reducing wall against "
+                                   "Brenner (1961), immersed normal impacts at St 1-1000 against the Legendre et "
+                                   "al. (2006) fit for the paper's wall (e_pw 0.36) and a nearly elastic one "
+                                   "(0.97), and the pair film's momentum balance; writes OUT/approach.png, "
+                                   "restitution.png, the CSVs and OUT/runs/ (about 40 s).")
+    p.add_argument("--out", type=Path, required=True, help="output folder (created)")
     p = sub.add_parser("clean", help="remove what the toolkit wrote into a member directory (Allclean)",
                        description="Removes the member's outputs (flow/, DEM/, CFD/, analysis/, logs, markers, "
                                    "run.json, member.toml) and nothing else: a directory without a member case "
@@ -123,6 +131,17 @@ def _command(args) -> int:
             return 1
         print(f"render: {', '.join(s['files'])} ({s['tracks']} tracks from {s['frames']} VTK frames, "
               f"{s['contacts']} first contacts; {s['wall_time_s']:.1f} s)")
+        return 0
+    if args.command == "wet-validation":
+        from .steps.dem import DemError
+        from .validation.immersed_contacts import write_validation
+        try:
+            summary = write_validation(args.out)
+        except (CaseError, DemError) as exc:
+            print(f"contraction: error: {exc}", file=sys.stderr)
+            return 1
+        print(json.dumps(summary, indent=2))
+        print(f"wet-validation: {args.out / 'approach.png'}, {args.out / 'restitution.png'}")
         return 0
     if args.command == "member":
         from .steps.member import StepError, run_member

@@ -235,3 +235,60 @@ def test_render_draws_the_three_views_with_the_particles_where_they_are(serial, 
         plain = bare[:, : int(legend_from[view] * width)].reshape(-1, 1, 3)
         assert not (np.abs(plain - layer_rgb[None]).sum(axis=2) < 60).any(), view
     assert set(LAYER_NAMES) >= {2, 3}
+
+
+# ------------------------------------------------------------------------------------- wet contacts (issue 15)
+WET = ["wet.model='lubrication'"]
+
+
+def _first_contacts(run: Path) -> pd.DataFrame:
+    t = pd.read_csv(run / "DEM/post/impacts.csv")
+    t = t[t["wall"] == "reducingWall"].sort_values("t_on")
+    return t.groupby("id").first()
+
+
+def test_wet_contacts_keep_the_particles_off_the_wall_in_the_crosslinked_liquid(serial, tmp_path):
+    """At St ~ 0.3 (0.375 Pa s) the film stops every particle before it touches the reducing wall, where the
+    dry model has them strike it; the films' totals are written next to the event tables."""
+    run = _member(tmp_path, WET, flow_from=serial)
+    _run(run)
+    dry = _first_contacts(serial)
+    assert len(dry) >= 5
+    dry_vn = np.abs((dry[["vx_in", "vy_in", "vz_in"]].to_numpy() * dry[["nx", "ny", "nz"]].to_numpy()).sum(axis=1))
+    assert np.median(dry_vn) > 0.2
+    wet_contacts = _first_contacts(run)
+    if len(wet_contacts):
+        vn = np.abs((wet_contacts[["vx_in", "vy_in", "vz_in"]].to_numpy()
+                     * wet_contacts[["nx", "ny", "nz"]].to_numpy()).sum(axis=1))
+        assert vn.max() < 0.05, vn
+    totals = json.loads((run / "DEM/post/wetContacts.json").read_text())
+    assert totals["wall_film_particle_steps"] > 1000 and totals["wall_film_work_J"] < 0
+    assert totals["viscosity_Pa_s"] == 0.375
+    record = json.loads((run / "run.json").read_text())
+    assert record["wet"]["model"] == "lubrication" and record["wet"]["viscosity"] == 0.375
+
+
+def test_wet_contacts_leave_the_exchange_balance_exact(serial, tmp_path):
+    """Two-way with the films on (the pair films of the released layers act from the first step): the liquid
+    receives exactly the drag the particles feel; the films are solid-solid forces through an unresolved gap
+    (docs/wet-contacts.md) and add no liquid source."""
+    from contraction.steps.coupling_output import read_diagnostics
+    run = _member(tmp_path, WET + ["coupling.mode=twoWay", "dem.end_time=0.002"], flow_from=serial)
+    _run(run, "--until", "coupled")
+    d = read_diagnostics(run / "CFD")
+    drag = np.linalg.norm(d[["dragX", "dragY", "dragZ"]].to_numpy(), axis=1)
+    assert (drag > 0).sum() >= len(d) - 1
+    assert d["balanceRelErr"].abs().max() < 1e-10
+    totals = json.loads((run / "DEM/post/wetContacts.json").read_text())
+    assert totals["pair_film_steps"] > 0
+
+
+def test_wet_contacts_through_two_way_files_are_the_mpi_ones(serial, tmp_path):
+    """The file exchange's DEM side (demDriver -couple-files, 2 ranks) attaches the same films."""
+    totals = {}
+    for mode, extra in (("mpi", []), ("files", ["coupling.exchange=twoWayFiles", "run.dem_np=2"])):
+        run = _member(tmp_path / mode, WET + ["dem.end_time=0.002"] + extra, flow_from=serial)
+        _run(run, "--until", "coupled")
+        totals[mode] = json.loads((run / "DEM/post/wetContacts.json").read_text())
+    assert totals["files"]["pair_film_steps"] == totals["mpi"]["pair_film_steps"] > 0
+    assert totals["files"]["pair_film_work_J"] == pytest.approx(totals["mpi"]["pair_film_work_J"], rel=1e-9)

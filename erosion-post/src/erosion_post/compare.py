@@ -87,7 +87,9 @@ def _base_and_crosslinked(groups: list[RunGroup], u: float) -> tuple[RunGroup | 
     return base, cross
 
 
-def _depth_difference(groups: list[RunGroup], u: float) -> pd.DataFrame | None:
+def depth_difference(groups: list[RunGroup], u: float) -> pd.DataFrame | None:
+    """Per-bin mean erosion depth (paper model) of the base fluid minus the crosslinked fluid at u (L_mm, diff;
+    the experiment's Fig. 8 quantity); None without both fluids at u."""
     base, cross = _base_and_crosslinked(groups, u)
     if base is None or cross is None:
         return None
@@ -145,7 +147,7 @@ def _ratio(num: str, den: str, weight: str, region: tuple[float, float] | None) 
 
 
 def _dmax(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
-    diff = _depth_difference(groups, float(row["inlet_velocity"]))
+    diff = depth_difference(groups, float(row["inlet_velocity"]))
     if diff is None or diff.empty:
         return None, f"n/a: needs base and crosslinked runs at {row['inlet_velocity']} m/s"
     return float(diff["diff"].max()), "depth_paper_um, base minus crosslinked, per-bin mean over repeats"
@@ -157,7 +159,7 @@ RATIO_VELOCITY = 2.5
 
 def _dmax_ratio(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
     u = float(row["inlet_velocity"])
-    diff, ref = _depth_difference(groups, u), _depth_difference(groups, RATIO_VELOCITY)
+    diff, ref = depth_difference(groups, u), depth_difference(groups, RATIO_VELOCITY)
     if diff is None or ref is None or diff.empty or ref.empty:
         return None, f"n/a: needs base and crosslinked runs at {u:g} and {RATIO_VELOCITY:g} m/s"
     den = float(ref["diff"].max())
@@ -169,7 +171,7 @@ def _dmax_ratio(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[floa
 def _exp_peak(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
     peaks = []
     for u in sorted({g.velocity for g in groups}):
-        diff = _depth_difference(groups, u)
+        diff = depth_difference(groups, u)
         if diff is not None and not diff.empty and diff["diff"].max() > 0:
             peaks.append(float(diff["L_mm"].to_numpy()[int(np.argmax(diff["diff"].to_numpy()))]))
     if not peaks:
@@ -192,7 +194,7 @@ def _extreme_ratio(column: str) -> Claim:
 def _exp_trend(row: pd.Series, groups: list[RunGroup], ctx: dict) -> tuple[float | None, str]:
     rhos = []
     for u in sorted({g.velocity for g in groups}):
-        diff = _depth_difference(groups, u)
+        diff = depth_difference(groups, u)
         if diff is not None:
             rho = spearman(diff["L_mm"].to_numpy(), diff["diff"].to_numpy())
             if rho is not None:

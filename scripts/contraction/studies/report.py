@@ -518,11 +518,11 @@ def convergence_section(convergence: Mapping[str, Any] | None, infos: Sequence[M
 def report_markdown(study: Mapping[str, Any], infos: Sequence[MemberInfo], claims: Sequence[Mapping[str, str]],
                     figure_files: Sequence[str], profile_index: Sequence[Mapping[str, Any]], generated: str,
                     convergence: Mapping[str, Any] | None = None,
-                    pictures: Sequence[Mapping[str, Any]] = ()) -> str:
+                    pictures: Sequence[Mapping[str, Any]] = (), comparison: Sequence[str] = ()) -> str:
     finished = [m for m in infos if m.finished]
     groups = ", ".join(f"{g['fluid']} u={g['inlet_velocity']:g} m/s ({len(g['runs'])} repeat(s))" for g in profile_index)
     sections = [metadata_section(study, infos, generated), convergence_section(convergence, finished),
-                assumptions_section(finished), contacts_section(finished), claims_section(claims),
+                assumptions_section(finished), contacts_section(finished), list(comparison), claims_section(claims),
                 depth_difference_section(claims, finished), confusion_section(finished),
                 figures_section(figure_files, _exposures(finished)), pictures_section(pictures),
                 members_section(infos), skipped_section(infos)]
@@ -549,9 +549,28 @@ def members_csv(infos: Sequence[MemberInfo]) -> str:
 
 
 # ------------------------------------------------------------------------------------------- the command
-def write_report(runs_dir: Path, study: str) -> Path:
-    """Build runs/<study>/report/ from the finished members; returns the path of report.md."""
+def comparison_lines(runs_dir: Path, baseline: str, run_dirs: Sequence[Path], figures: Path) -> list[str]:
+    """The section comparing this study with a baseline study of the other contact model (wet_comparison.py);
+    its figure goes to figures/."""
+    from . import wet_comparison as wc
+
+    base_dir = require_study(runs_dir, baseline, "--baseline")
+    base_dirs = [m.dir for m in (member_info(base_dir, m) for m in study_members(base_dir)) if m.finished]
+    if not base_dirs:
+        raise StudyError(f"baseline study {baseline}: no finished member to compare with")
+    name = "wet_vs_dry_profiles.png"
+    wc.profile_figure(base_dirs, run_dirs, figures / name)
+    return wc.comparison_section(wc.group_stats(base_dirs), wc.group_stats(run_dirs), wc.depth_differences(base_dirs),
+                                 wc.depth_differences(run_dirs), baseline, wc.wet_settings_of(run_dirs),
+                                 wc.wet_settings_of(base_dirs), f"figures/{name}")
+
+
+def write_report(runs_dir: Path, study: str, baseline: str | None = None) -> Path:
+    """Build runs/<study>/report/ from the finished members (with the comparison against a baseline study of the
+    other contact model when given); returns the path of report.md."""
     study_dir = require_study(runs_dir, study)
+    if baseline is not None:
+        require_study(runs_dir, baseline, "--baseline")
     data = read_study(study_dir) or {}
     infos = [member_info(study_dir, m) for m in study_members(study_dir)]
     finished = [m for m in infos if m.finished]
@@ -570,7 +589,9 @@ def write_report(runs_dir: Path, study: str) -> Path:
         conv_file = study_dir / "convergence" / "convergence.json"
         convergence = json.loads(conv_file.read_text()) if conv_file.is_file() else None
         pictures = write_pictures(finished, tmp / "pictures", study_dir / "report" / "pictures")
-        text = report_markdown(data, infos, claims, figure_files, index, generated, convergence, pictures)
+        comparison = comparison_lines(runs_dir, baseline, run_dirs, tmp / "figures") if baseline else []
+        text = report_markdown(data, infos, claims, figure_files, index, generated, convergence, pictures,
+                               comparison)
         (tmp / "report.md").write_text(text)
         (tmp / "report.html").write_text(report_html(text, f"Study {study}"))
         (tmp / "members.csv").write_text(members_csv(infos))

@@ -628,13 +628,13 @@ def known_studies(runs_dir: Path) -> list[str]:
     return sorted(p.parent.name for p in runs_dir.glob(f"*/{STUDY_FILE}")) if runs_dir.is_dir() else []
 
 
-def require_study(runs_dir: Path, study: str) -> Path:
-    """The directory of an existing study, or a one-line StudyError listing the known ones."""
+def require_study(runs_dir: Path, study: str, option: str = "--study") -> Path:
+    """The directory of an existing study, or a one-line StudyError (naming the option) listing the known ones."""
     check_study_name(study)
     study_dir = runs_dir / study
     if not (study_dir / STUDY_FILE).is_file():
         known = known_studies(runs_dir)
-        raise StudyError(f"--study {study}: no such study in {runs_dir} ({study_dir / STUDY_FILE} not found); "
+        raise StudyError(f"{option} {study}: no such study in {runs_dir} ({study_dir / STUDY_FILE} not found); "
                          f"known: {', '.join(known) if known else 'none (render one with contraction sweep)'}")
     return study_dir
 

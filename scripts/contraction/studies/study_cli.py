@@ -54,6 +54,9 @@ def add_study_commands(sub: argparse._SubParsersAction) -> None:
         "difference, run metadata and wall times: report.md and report.html. Unfinished and failed members are "
         "listed as skipped. The report replaces the previous one only when complete.")
     _study_args(p)
+    p.add_argument("--baseline", default=None, metavar="STUDY",
+                   help="a study of the same members with the other contact model (e.g. the dry contacts of a "
+                        "wet-contact study): adds the section comparing the two")
 
     p = sub.add_parser(
         "slurm", help="write (and with --submit submit) SLURM batch scripts for a rendered study",
@@ -124,7 +127,7 @@ def run_study_command(args: argparse.Namespace) -> int:
                          progress=not args.no_progress)
         if args.command == "report":
             from .report import write_report
-            path = write_report(args.runs_dir, args.study)
+            path = write_report(args.runs_dir, args.study, baseline=args.baseline)
             print(f"report: {path}")
             print(f"report: {path.with_suffix('.html')}")
             return 0

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 import pandas as pd
@@ -272,3 +272,54 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def approach_figure(result: Approach, path: Path) -> Path:
+    """The approach speed against the gap, with Brenner's quasi-steady speed and the free Stokes speed."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.5), dpi=150)
+    g = result.gap_over_a
+    keep = g >= 0.02
+    ax.loglog(g[keep][::50], result.speed[keep][::50], "o", ms=3, label="toolkit (DEM, wet contacts)")
+    ax.loglog(g[keep], result.brenner[keep], "-", lw=1.2, label="Brenner 1961, F / (6 pi mu a lambda)")
+    stokes = result.brenner[keep] * brenner_correction(1.0 + g[keep])
+    ax.loglog(g[keep], stokes, ":", lw=1.2, label="Stokes, no wall: F / (6 pi mu a)")
+    ax.set_xlabel("surface gap / radius")
+    ax.set_ylabel("approach speed (m/s)")
+    ax.set_title(f"Sphere pushed onto the reducing wall, mu = {result.mu:g} Pa s")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def write_validation(out: Path) -> dict[str, Any]:
+    """Run the three validations into out/ (runs/, CSVs, approach.png, restitution.png); returns a summary."""
+    out.mkdir(parents=True, exist_ok=True)
+    work = out / "runs"
+    ap = approach(work / "approach")
+    pd.DataFrame({"gap_over_a": ap.gap_over_a, "speed": ap.speed, "brenner": ap.brenner}).iloc[::20].to_csv(
+        out / "approach.csv", index=False, float_format="%.9g")
+    approach_figure(ap, out / "approach.png")
+    curves = {"e_pw = 0.36 (the paper's wall)": restitution_curve(work / "e0.36", FIGURE_STOKES),
+              "e_pw = 0.97 (the experiments' glass, steel)": restitution_curve(work / "e0.97", FIGURE_STOKES,
+                                                                               e_pw=0.97)}
+    for label, df in curves.items():
+        df.assign(curve=label).to_csv(out / f"restitution_e{df['e_dry'].iloc[0]:.2f}.csv", index=False,
+                                      float_format="%.6g")
+    restitution_figure(curves, out / "restitution.png")
+    pair = pair_squeeze(work / "pair")
+    in_band = ((ap.gap_over_a >= 0.05) & (ap.gap_over_a <= 2.0))
+    return {
+        "approach_max_error": float(np.max(np.abs(ap.speed[in_band] / ap.brenner[in_band] - 1))),
+        "restitution_max_error_St_ge_20": {label: float((df[df["St"] >= 20]["e"] - df[df["St"] >= 20]["legendre"])
+                                                        .abs().max()) for label, df in curves.items()},
+        "pair_loss": {"measured": pair.closing_in - pair.closing_at_contact, "film_impulse": pair.expected_loss},
+        "pair_momentum_drift": pair.momentum_drift,
+    }

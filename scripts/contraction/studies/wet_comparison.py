@@ -1,0 +1,219 @@
+"""The wet-contact study against the paper's dry contacts: the report section and figure that put a study run
+with ``wet.model = lubrication`` next to a baseline study of the same members with the dry model
+(``contraction report --study WET --baseline DRY``).
+
+Per fluid and inlet velocity, from each member's analysis (erosion-post): the reducing-wall impacts per run, the
+first contacts' normal velocity and angle, the shares of bounces, slides and landings, the clustered share, the
+peak erosion depth; per velocity the base-minus-crosslinked depth difference of both models against the
+experiment's (Fig. 8); and the profiles of the normal impact velocity and angle along the reducing wall.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from ..files import read_json_dict
+
+#: the experiment's maximum base-minus-crosslinked depth difference (um) per inlet velocity (Fig. 8)
+EXPERIMENT_DEPTH_DIFFERENCE = {1.5: 18.37, 2.5: 11.96, 3.5: 8.43}
+
+
+@dataclass(frozen=True)
+class GroupStats:
+    fluid: str
+    velocity: float
+    runs: int
+    impacts_per_run: float          # reducing-wall impacts (erosion-post counts)
+    first_contacts: int             # particles touching the reducing wall, all runs
+    vn_first: float                 # their mean normal impact velocity (m/s)
+    angle_first: float              # their mean impact angle (deg)
+    bounce: int
+    slide: int
+    landing: int
+    clustered_share: float          # mean over runs
+    peak_depth_um: float            # max over bins of the per-bin mean depth (paper model)
+    wall_time_s: float              # mean member wall time (the sweep's)
+
+    def share(self, kind: str) -> float:
+        total = self.bounce + self.slide + self.landing
+        return getattr(self, kind) / total if total else math.nan
+
+
+def first_contacts(run_dir: Path) -> pd.DataFrame:
+    """Each particle's first contact with the reducing wall (erosion-post analysis/impacts.csv)."""
+    path = run_dir / "analysis" / "impacts.csv"
+    if not path.is_file():
+        return pd.DataFrame(columns=["vn_in", "angle_deg"])
+    t = pd.read_csv(path)
+    return t[t["first_contact"].astype(bool)] if len(t) else t
+
+
+def _mean(values: Sequence[float]) -> float:
+    v = [x for x in values if isinstance(x, (int, float)) and math.isfinite(x)]
+    return float(np.mean(v)) if v else math.nan
+
+
+def group_stats(run_dirs: Sequence[Path]) -> list[GroupStats]:
+    """The statistics of each (fluid, velocity) group of analysed members."""
+    from erosion_post.compare import mean_profile
+    from erosion_post.results import group_runs, load_analysed
+
+    out = []
+    for g in group_runs(load_analysed(d) for d in run_dirs):
+        dirs = [Path(r.run_dir) for r in g.runs]
+        summaries = [read_json_dict(d / "analysis" / "summary.json") for d in dirs]
+        firsts = pd.concat([first_contacts(d) for d in dirs], ignore_index=True)
+        contacts = [s.get("contacts") or {} for s in summaries]
+        depth = mean_profile(g, "depth_paper_um")
+        walls = [read_json_dict(d / "sweep.json").get("wall_time_s") for d in dirs]
+        out.append(GroupStats(
+            fluid=g.fluid, velocity=float(g.velocity), runs=len(dirs),
+            impacts_per_run=_mean([(s.get("counts") or {}).get("impacts_reducing_wall", math.nan) for s in summaries]),
+            first_contacts=len(firsts),
+            vn_first=float(firsts["vn_in"].mean()) if len(firsts) else math.nan,
+            angle_first=float(firsts["angle_deg"].mean()) if len(firsts) else math.nan,
+            bounce=sum(int(c.get("bounce") or 0) for c in contacts),
+            slide=sum(int(c.get("slide") or 0) for c in contacts),
+            landing=sum(int(c.get("landing") or 0) for c in contacts),
+            clustered_share=_mean([s.get("clustered_share", math.nan) for s in summaries]),
+            peak_depth_um=float(depth["mean"].max()) if len(depth) else 0.0,
+            wall_time_s=_mean(walls),
+        ))
+    return sorted(out, key=lambda s: (s.fluid, s.velocity))
+
+
+def depth_differences(run_dirs: Sequence[Path]) -> dict[float, float]:
+    """Max over bins of the base-minus-crosslinked per-bin mean depth (um), per velocity with both fluids."""
+    from erosion_post.compare import depth_difference
+    from erosion_post.results import group_runs, load_analysed
+
+    groups = group_runs(load_analysed(d) for d in run_dirs)
+    out = {}
+    for u in sorted({float(g.velocity) for g in groups}):
+        diff = depth_difference(groups, u)
+        if diff is not None and not diff.empty:
+            out[u] = float(diff["diff"].max())
+    return out
+
+
+def _f(v: float, digits: int = 3) -> str:
+    return "n/a" if not isinstance(v, (int, float)) or not math.isfinite(v) else f"{v:.{digits}g}"
+
+
+def _pct(v: float) -> str:
+    return "n/a" if not math.isfinite(v) else f"{100 * v:.0f} %"
+
+
+def model_label(settings: Mapping[str, Any]) -> str:
+    """'dry' for the paper's contacts (no wet settings recorded, or model none), else the model's name."""
+    model = str(settings.get("model") or "none")
+    return "dry" if model == "none" else f"wet ({model})"
+
+
+def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry_diff: Mapping[float, float],
+                       wet_diff: Mapping[float, float], baseline: str, wet_settings: Mapping[str, Any],
+                       baseline_settings: Mapping[str, Any], figure: str | None) -> list[str]:
+    """The report's section: this study (the wet model) against the baseline study (the dry contacts). The rows
+    are labelled with the model each study's members recorded, so a mix-up shows."""
+    s = wet_settings
+    this, base = model_label(wet_settings), model_label(baseline_settings)
+    lines = ["## Wet contacts against the paper's dry contacts", "",
+             f"This study's members use the wet-contact model (`wet.model = {s.get('model', '?')}`: the liquid film "
+             f"between particle and wall and between particles, roughness {_f(s.get('roughness', math.nan))} m, "
+             f"outer cut-off {_f(s.get('outer_cutoff', math.nan))} radii, film viscosity "
+             f"{_f(s.get('viscosity', math.nan))} Pa s; docs/wet-contacts.md). The baseline study `{baseline}` runs "
+             "the same members (velocities, fluids, seeds, mesh, release) with the paper's dry contacts "
+             "(restitution e_pw at every wall contact). A wall contact is an overlap with the wall; under the wet "
+             "model a particle the film stops before it touches makes none. Models recorded by the members: this "
+             f"study {this}, baseline {base}.", ""]
+    by = {(g.fluid, g.velocity): g for g in dry}
+    rows = []
+    for w in wet:
+        d = by.get((w.fluid, w.velocity))
+        for label, g in ((base, d), (this, w)):
+            if g is None:
+                continue
+            rows.append([w.fluid, f"{w.velocity:g}", label, g.runs, _f(g.impacts_per_run), g.first_contacts,
+                         _f(g.vn_first), _f(g.angle_first), _pct(g.share("bounce")), _pct(g.share("slide")),
+                         _pct(g.share("landing")), _f(g.clustered_share), _f(g.peak_depth_um),
+                         _f(g.wall_time_s)])
+    lines += _table(["fluid", "u (m/s)", "model", "runs", "reducing-wall impacts per run", "particles touching it",
+                     "first-contact v_n (m/s)", "first-contact angle (deg)", "bounces", "slides", "landings",
+                     "clustered share", "peak erosion depth (um)", "member wall time (s)"], rows)
+    lines += ["", "Base minus crosslinked: the largest per-bin difference of the mean erosion depth (paper model, "
+              "the report's exposure) over the sample, with both models, against the experiment (Fig. 8):", ""]
+    diff_rows = []
+    for u in sorted(set(EXPERIMENT_DEPTH_DIFFERENCE) | set(dry_diff) | set(wet_diff)):
+        exp = EXPERIMENT_DEPTH_DIFFERENCE.get(u, math.nan)
+        dd, wd = dry_diff.get(u, math.nan), wet_diff.get(u, math.nan)
+        diff_rows.append([f"{u:g}", _f(exp, 4), _f(dd), _f(wd),
+                          _f(dd / dry_diff[2.5]) if 2.5 in dry_diff and dry_diff[2.5] > 0 else "n/a",
+                          _f(wd / wet_diff[2.5]) if 2.5 in wet_diff and wet_diff[2.5] > 0 else "n/a",
+                          _f(exp / EXPERIMENT_DEPTH_DIFFERENCE[2.5])])
+    lines += _table(["u (m/s)", "experiment (um)", f"baseline, {base} (um)", f"this study, {this} (um)",
+                     "baseline ratio to 2.5 m/s", "this study's ratio to 2.5 m/s", "experiment ratio"], diff_rows)
+    if figure:
+        lines += ["", f"![Normal impact velocity and angle along the reducing wall, dry and wet]({figure})", "",
+                  "Normal impact velocity and impact angle of the reducing-wall impacts per 0.25 mm bin along the "
+                  "wall (L from the inner edge), mean over the runs: the baseline dashed, this study solid."]
+    return lines + [""]
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return out
+
+
+def profile_figure(dry_dirs: Sequence[Path], wet_dirs: Sequence[Path], path: Path) -> Path:
+    """Normal impact velocity and angle profiles along the reducing wall per group: the baseline (dry) dashed,
+    this study (wet) solid."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from erosion_post.compare import mean_profile
+    from erosion_post.results import group_runs, load_analysed
+
+    dry = {(g.fluid, float(g.velocity)): g for g in group_runs(load_analysed(d) for d in dry_dirs)}
+    wet = {(g.fluid, float(g.velocity)): g for g in group_runs(load_analysed(d) for d in wet_dirs)}
+    fluids = sorted({f for f, _ in wet})
+    fig, axes = plt.subplots(2, max(1, len(fluids)), figsize=(6 * max(1, len(fluids)), 7), dpi=120, squeeze=False)
+    colours = dict(zip(sorted({u for _, u in wet}), ("tab:blue", "tab:orange", "tab:green", "tab:red")))
+    for k, fluid in enumerate(fluids):
+        for row, (column, label) in enumerate((("vn_in", "normal impact velocity (m/s)"),
+                                               ("angle_deg", "impact angle (deg)"))):
+            ax = axes[row][k]
+            for (f, u), g in sorted(wet.items()):
+                if f != fluid:
+                    continue
+                c = colours.get(u, "k")
+                w = mean_profile(g, column)
+                ax.plot(w["L_mm"], w["mean"], "-o", ms=3, color=c, label=f"{u:g} m/s, this study")
+                if (f, u) in dry:
+                    d = mean_profile(dry[(f, u)], column)
+                    ax.plot(d["L_mm"], d["mean"], "--", color=c, label=f"{u:g} m/s, baseline")
+            ax.set_xlabel("L along the reducing wall from the inner edge (mm)")
+            ax.set_ylabel(label)
+            ax.set_title(f"{fluid}")
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def wet_settings_of(run_dirs: Sequence[Path]) -> dict[str, Any]:
+    """The wet-contact settings the members recorded in run.json (the first member's)."""
+    for d in run_dirs:
+        wet = read_json_dict(d / "run.json").get("wet")
+        if isinstance(wet, Mapping):
+            return dict(wet)
+    return {}
