@@ -133,7 +133,6 @@ def _command(args) -> int:
               f"{s['contacts']} first contacts; {s['wall_time_s']:.1f} s)")
         return 0
     if args.command == "wet-validation":
-        from .steps.dem import DemError
         from .validation.immersed_contacts import write_validation
         try:
             summary = write_validation(args.out)

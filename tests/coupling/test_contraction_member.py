@@ -7,18 +7,18 @@ from __future__ import annotations
 
 import json
 import shutil
-import tomllib
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import tomli_w
-
 from contraction.config.caseconfig import apply_overrides
 from contraction.steps.foamrun import run_foam, solver_iterations
+
 from tests.conftest import DEFAULT_CASE
 
 pytestmark = pytest.mark.openfoam
@@ -189,9 +189,8 @@ def test_render_draws_the_three_views_with_the_particles_where_they_are(serial, 
     # same views without particles, the pictures differ exactly where the tracks and contact points project to
     # (through the recorded parallel cameras), and the first-contact points carry their layer's colour
     import meshio
+    from contraction.views.pictures import LAYER_NAMES, VIEWS, Camera, project
     from matplotlib.image import imread
-
-    from contraction.views.pictures import Camera, LAYER_NAMES, VIEWS, project
 
     _render_together(serial, {tmp_path / "with": (), tmp_path / "bare": ("--no-particles",)})
     config = json.loads((tmp_path / "with" / "views.json").read_text())

@@ -5,12 +5,10 @@ of a sphere under a constant force against Brenner (1961), immersed normal impac
 from __future__ import annotations
 
 import json
-import math
 import subprocess
 
 import numpy as np
 import pytest
-
 from contraction.config.caseconfig import CaseError
 from contraction.validation import immersed_contacts as ic
 from contraction.validation.wet_contacts import brenner_correction
@@ -81,6 +79,24 @@ def test_pair_film_on_two_ranks_is_the_serial_one(tmp_path, dem_driver):
                                rtol=0, atol=1e-15)
 
 
+def test_power_law_film_viscosity_follows_the_film_shear_rate(tmp_path, dem_driver):
+    """A power-law liquid (the case's powerLaw, n = 0.6): the film's viscosity is K g^(n-1) at the squeeze
+    film's own shear rate, so the closing speed at contact is the film equation's with that viscosity, and
+    differs from a Newtonian liquid at either end of the clip."""
+    extra = ["fluid.name='powerLaw'"]
+    r = ic.pair_squeeze(tmp_path / "pl", extra=extra)
+    case = case_with(*ic.BASE_SET, *extra)
+    f, p, wet = case.fluid, case.dem.particles, case.dem.wet
+    gap0 = 1.1 * 2 * wet.outer_cutoff * p.radius / 2
+    expected = ic.power_law_pair_closing(r.closing_in, K=f.K, n=f.n, mu_min=f.mu_min, mu_max=f.mu_max, a=p.radius,
+                                         m=p.mass, roughness=wet.roughness, outer_cutoff=wet.outer_cutoff, gap0=gap0)
+    assert r.closing_at_contact == pytest.approx(expected, rel=0.02)
+    for mu in (f.mu_min, f.mu_max):
+        newtonian = ic.pair_film_loss(mu, p.radius, p.mass, wet.roughness, wet.outer_cutoff)
+        assert abs((r.closing_in - r.closing_at_contact) - newtonian) > 0.1 * min(newtonian, r.closing_in)
+    assert r.momentum_drift < 1e-12
+
+
 def test_dry_model_is_unchanged_by_the_option(tmp_path, dem_driver):
     """wet.model = none leaves no film: the impact is the dry one."""
     e = ic.dry_restitution(tmp_path / "dry")
@@ -100,6 +116,14 @@ def test_bad_wet_settings_are_named(override, text):
     with pytest.raises(CaseError, match=None) as err:
         case_with(override)
     assert text in str(err.value)
+
+
+def test_stokes_drag_needs_a_newtonian_liquid(tmp_path):
+    from contraction.steps.dem import render_dem
+    case = case_with("fluid.name='powerLaw'", "wet.model='lubrication'", "wet.stokes_drag=true")
+    with pytest.raises(CaseError, match="wet.stokes_drag needs a Newtonian liquid"):
+        render_dem(case, tmp_path / "run")
+    assert not (tmp_path / "run").exists()
 
 
 def test_driver_bad_wet_settings(tmp_path, dem_driver):

@@ -12,7 +12,6 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "update.h"
-#include "fix_property_atom.h"
 
 namespace demCore
 {
@@ -51,6 +50,17 @@ double Lubrication::fade(double gap, double full) const
     if (gap <= full) return 1.0;
     if (gap >= 2*full) return 0.0;
     return (2*full - gap)/full;
+}
+
+
+double Lubrication::filmViscosity(double vn, double gap, double radius) const
+{
+    if (!(settings_.powerLawK > 0)) return settings_.viscosity;
+    const double delta = std::max(gap, settings_.roughness);
+    // (27/16) sqrt(2/3) = 1.37783...: the largest wall shear rate of the squeeze film
+    const double rate = 1.3778379803155376*std::abs(vn)*std::sqrt(radius/delta)/delta;
+    const double mu = rate > 0 ? settings_.powerLawK*std::pow(rate, settings_.powerLawN - 1) : settings_.viscosityMax;
+    return std::min(std::max(mu, settings_.viscosityMin), settings_.viscosityMax);
 }
 
 
@@ -127,7 +137,6 @@ void Lubrication::wallForces(int nLocal, double** fExt, bool count)
     }
 
     const double dt = lmp_->update->dt;
-    const double* mu = viscosity();
     std::vector<WallSurfaces::Nearest> films;
     for (int i = 0; i < nLocal; ++i)
     {
@@ -145,7 +154,7 @@ void Lubrication::wallForces(int nLocal, double** fExt, bool count)
             double un = 0;
             for (int d = 0; d < 3; ++d) un += (atom.v[i][d] + dt*atom.f[i][d]/m)*n[d];
             const double vn = atom.v[i][0]*n[0] + atom.v[i][1]*n[1] + atom.v[i][2]*n[2];
-            const double c = 6*M_PI*mu[i]*a*coef;
+            const double c = 6*M_PI*filmViscosity(un, gap, a)*a*coef;
             const double F = -c*un/(1 + c*dt/m);
             for (int d = 0; d < 3; ++d) fExt[i][d] += F*n[d];
             if (count)
@@ -162,13 +171,6 @@ void Lubrication::wallForces(int nLocal, double** fExt, bool count)
 void Lubrication::pairForces(int nLocal, double** fExt, bool count)
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
-    if (lmp_->comm->nprocs > 1)
-    {
-        // the ghosts' viscosity (a coupled power-law liquid's changes)
-        LAMMPS_NS::Modify& modify = *lmp_->modify;
-        static_cast<LAMMPS_NS::FixPropertyAtom*>(modify.fix[modify.find_fix(viscosityProperty())])
-            ->do_forward_comm();
-    }
     const int nAll = nLocal + atom.nghost;
     double rmax = 0;
     for (int i = 0; i < nAll; ++i) rmax = std::max(rmax, atom.radius[i]);
@@ -188,7 +190,6 @@ void Lubrication::pairForces(int nLocal, double** fExt, bool count)
     }
 
     const double dt = lmp_->update->dt;
-    const double* mu = viscosity();
     for (int i = 0; i < nLocal; ++i)
     {
         long long c[3];
@@ -221,7 +222,7 @@ void Lubrication::pairForces(int nLocal, double** fExt, bool count)
                     un += (atom.v[p][d] + dt*atom.f[p][d]/mp - atom.v[q][d] - dt*atom.f[q][d]/mq)*n[d];
                 }
                 const double mStar = mp*mq/(mp + mq);
-                const double c = 6*M_PI*0.5*(mu[p] + mu[q])*aStar*coef;
+                const double c = 6*M_PI*filmViscosity(un, dist - ap - aq, aStar)*aStar*coef;
                 const double F = -c*un/(1 + c*dt/mStar);   // on p along n, on q against it
                 if (p < nLocal) for (int d = 0; d < 3; ++d) fExt[p][d] += F*n[d];
                 if (q < nLocal) for (int d = 0; d < 3; ++d) fExt[q][d] -= F*n[d];

@@ -35,8 +35,15 @@ Description
     The fix is defined after the DEM input's fixes, so f holds the pair,
     wall, body and coupling forces of the step.
 
-    The liquid's viscosity is the particle's (pairs: the mean of the two),
-    from the per-atom property liquidViscosity.
+    The film's viscosity is the liquid's (Newtonian); for a power-law liquid
+    it is K g^(n-1), clipped to [viscosityMin, viscosityMax], at the film's
+    own shear rate: the squeeze flow out of a gap delta under a sphere of
+    radius a (pairs: a*) closing at v_n has its largest wall shear rate
+        g = (27/16) sqrt(2/3) |v_n| sqrt(a/delta)/delta,
+    at r^2 = 2 a delta/3 (film thickness h = delta + r^2/(2a), radial flow
+    rate pi r^2 v_n, parabolic profile), with delta held at the roughness:
+    1e3 - 1e6 1/s for the paper's particles, far above the bulk flow's, so
+    a shear-thinning liquid is thin in the film.
 
     Pairs across ranks: each rank applies the force to its own atom, from
     the same positions and velocities (the ghost copies), so the two forces
@@ -102,6 +109,9 @@ private:
     std::unordered_map<long long, std::vector<int>> cells_;
 
     double fade(double gap, double full) const;
+
+    //- The film's viscosity at a closing speed over a gap (held) under radius a
+    double filmViscosity(double vn, double gap, double radius) const;
     void wallForces(int nLocal, double** fExt, bool count);
     void pairForces(int nLocal, double** fExt, bool count);
     void checkGhostCutoff(double maxRadius) const;

@@ -1,6 +1,5 @@
 #include "wetContactModel.H"
 
-#include <sstream>
 #include <stdexcept>
 
 #include "lammps.h"
@@ -48,15 +47,6 @@ WetContactModel::WetContactModel(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const We
     settings_(settings)
 {
     LAMMPS_NS::Modify& modify = *lmp_->modify;
-    if (modify.find_fix(viscosityProperty()) < 0)
-    {
-        // restart yes, communicated to ghosts (a pair's film uses both)
-        std::ostringstream cmd;
-        cmd.precision(17);
-        cmd << "fix " << viscosityProperty() << " all property/atom " << viscosityProperty()
-            << " scalar yes yes no " << settings_.viscosity;
-        lmp_->input->one(cmd.str().c_str());
-    }
     if (modify.find_fix(wetFixId) < 0)
     {
         const std::string cmd = std::string("fix ") + wetFixId + " all external pf/callback 1 1";
@@ -68,13 +58,6 @@ WetContactModel::WetContactModel(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const We
         throw std::runtime_error(std::string("demCore: fix ") + wetFixId + " is not a fix external");
     }
     fix->set_callback(&WetContactModel::callback, this);
-}
-
-
-const double* WetContactModel::viscosity() const
-{
-    LAMMPS_NS::Modify& modify = *lmp_->modify;
-    return modify.fix[modify.find_fix(viscosityProperty())]->vector_atom;
 }
 
 

@@ -16,11 +16,6 @@ Description
     pf/callback (post_force, after the pair and wall forces), which LIGGGHTS
     adds to the per-atom force before the second half-step.
 
-    The liquid's viscosity at each particle is the per-atom property
-    liquidViscosity (defined here, with the settings' viscosity as its value;
-    the coupling may send its own field: a power-law liquid's viscosity
-    varies from particle to particle).
-
 SourceFiles
     wetContactModel.C
 
@@ -74,9 +69,6 @@ public:
     //- Write the model's totals (collective)
     virtual void finish(const std::string& outputDir) {}
 
-    //- The name of the per-atom viscosity property
-    static const char* viscosityProperty() { return "liquidViscosity"; }
-
 protected:
 
     LAMMPS_NS::LAMMPS* lmp_;
@@ -85,9 +77,6 @@ protected:
 
     //- The film forces of the local atoms at step (fExt is zeroed before)
     virtual void addForces(long step, int nLocal, double** fExt) = 0;
-
-    //- The per-atom viscosity (local and ghost atoms)
-    const double* viscosity() const;
 
 private:
 

@@ -8,9 +8,11 @@ Description
     (keyValueFile.H) rendered from liggghts-input/common/wetContacts.txt:
 
         model        none | lubrication   (WetContactModel's run-time table)
-        viscosity    the liquid's viscosity [Pa s], used where the coupling
-                     sends none for a particle (per-atom property
-                     liquidViscosity)
+        viscosity    the (Newtonian) liquid's viscosity [Pa s]
+        powerLawK, powerLawN, viscosityMin, viscosityMax
+                     a power-law liquid (K [Pa s^n] > 0): the film's
+                     viscosity is K g^(n-1) at the film's own shear rate g,
+                     clipped to [viscosityMin, viscosityMax] (lubrication.H)
         roughness    surface gap [m] below which the asperities touch: the
                      film force is held at its value there until the
                      surfaces meet, and in overlap only the dry contact acts
@@ -35,6 +37,10 @@ struct WetContactSettings
 {
     std::string model = "none";
     double viscosity = -1;
+    double powerLawK = 0;
+    double powerLawN = 1;
+    double viscosityMin = 0;
+    double viscosityMax = 1e300;
     double roughness = 0;
     double outerCutoff = 2;
     bool pairs = true;

@@ -279,28 +279,36 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
     }
 
 
-def film_viscosity(fluid: Fluid) -> float:
-    """The liquid's viscosity in the wet-contact films (Pa s): a Newtonian liquid's mu; a power-law liquid's
-    mu_min, its viscosity at the films' high shear rates (v_n / delta ~ 1e3-1e6 1/s)."""
-    if fluid.mu is not None:
-        return fluid.mu
-    assert fluid.mu_min is not None
-    return fluid.mu_min
-
-
 def wet_values(case: Case, spec: DemSpec) -> dict[str, object]:
-    """Placeholders of the wet-contact model: wetContacts.txt, the ghost cut-off its pair films need on several
-    ranks (2 a + 2 outer_cutoff a* + skin, a* = a/2, with 1 % to spare), the DEM-only Stokes drag."""
-    wet, a = spec.wet, spec.particles.radius
+    """Placeholders of the wet-contact model: wetContacts.txt (the liquid's viscosity; a power-law liquid's K, n
+    and clip, which the model evaluates at each film's shear rate), the ghost cut-off its pair films need on
+    several ranks (2 a + 2 outer_cutoff a* + skin, a* = a/2, with 1 % to spare), the DEM-only Stokes drag."""
+    wet, a, fluid = spec.wet, spec.particles.radius, case.fluid
     on = wet.model != "none"
-    mu = film_viscosity(case.fluid)
+    newtonian = fluid.mu is not None
+    if on and wet.stokes_drag and not newtonian:
+        raise CaseError(f"{case.source}: wet.stokes_drag needs a Newtonian liquid (fluid.name = crosslinked | base); "
+                        f"fluid.name = {fluid.name!r} is a power-law liquid")
     ghost = 1.01 * (a * (2 + wet.outer_cutoff) + spec.dem.skin)
     return {
-        "wet_model": wet.model, "wet_viscosity": mu, "wet_roughness": wet.roughness,
+        "wet_model": wet.model, "wet_viscosity": fluid.mu if newtonian else fluid.mu_max,
+        "wet_K": 0.0 if newtonian else fluid.K, "wet_n": 1.0 if newtonian else fluid.n,
+        "wet_mu_min": 0.0 if newtonian else fluid.mu_min, "wet_mu_max": 1e300 if newtonian else fluid.mu_max,
+        "wet_roughness": wet.roughness,
         "wet_outer_cutoff": wet.outer_cutoff, "wet_pairs": "yes" if wet.pairs else "no",
         "ghost_cutoff": f" cutoff {ghost!r}" if on and wet.pairs else "",
-        "stokes_gamma": 6 * math.pi * mu * a if on and wet.stokes_drag else 0.0,
+        "stokes_gamma": 6 * math.pi * fluid.mu * a if on and wet.stokes_drag and newtonian else 0.0,
     }
+
+
+def wet_record(case: Case) -> dict[str, object]:
+    """run.json's ``wet``: the case's [wet] section and the film viscosity it uses (Newtonian: mu; power law:
+    K, n and the clip, evaluated at each film's shear rate)."""
+    assert case.dem is not None
+    f = case.fluid
+    film = ({"viscosity": f.mu} if f.mu is not None else
+            {"viscosity": None, "power_law": {"K": f.K, "n": f.n, "mu_min": f.mu_min, "mu_max": f.mu_max}})
+    return asdict(case.dem.wet) | film
 
 
 def member_name(case: Case) -> str:
@@ -332,7 +340,7 @@ def run_json_keys(case: Case, n_particles: int) -> dict[str, object]:
         "feed": {"concentration": rel.concentration},
         "snapshots": {"distance": spec.recorders.snapshot_distance, "every": max(spec.recorders.snapshot_every, 1)},
         "recorders": asdict(spec.recorders),
-        "wet": asdict(spec.wet) | {"viscosity": film_viscosity(case.fluid)},
+        "wet": wet_record(case),
     }
 
 

@@ -26,7 +26,12 @@ import pandas as pd
 
 from ..config.caseconfig import Case, load_case
 from ..steps.dem import Particle, render_dem, run_driver, single_impact
-from .wet_contacts import approach_velocity, brenner_correction, impact_stokes_number, legendre_restitution
+from .wet_contacts import (
+    approach_velocity,
+    brenner_correction,
+    impact_stokes_number,
+    legendre_restitution,
+)
 
 DEFAULT_CASE = Path(__file__).resolve().parents[3] / "cases" / "contraction" / "case.toml"
 
@@ -197,6 +202,28 @@ class PairSqueeze:
     track: pd.DataFrame
 
 
+def power_law_pair_closing(v0: float, *, K: float, n: float, mu_min: float, mu_max: float, a: float, m: float,
+                           roughness: float, outer_cutoff: float, gap0: float) -> float:
+    """The closing speed two equal spheres keep at contact in a power-law liquid, from the film's equation of
+    motion integrated over the gap (m* dV/dh = c(V, h), c = 6 pi mu a*^2 w(h) / max(h, h_r)), the film viscosity
+    K g^(n-1) clipped, at the shear rate g = (27/16) sqrt(2/3) V sqrt(a*/delta)/delta of the squeeze film."""
+    from scipy.integrate import solve_ivp
+
+    a_star, m_star = a / 2, m / 2
+    full = outer_cutoff * a_star
+
+    def rhs(h: float, y: np.ndarray) -> list[float]:
+        v = max(float(y[0]), 0.0)
+        delta = max(h, roughness)
+        w = 1.0 if h <= full else max(0.0, (2 * full - h) / full)
+        rate = 27 / 16 * math.sqrt(2 / 3) * v * math.sqrt(a_star / delta) / delta
+        mu = min(max(K * rate ** (n - 1) if rate > 0 else mu_max, mu_min), mu_max)
+        return [6 * math.pi * mu * a_star**2 * w / delta / m_star]
+
+    sol = solve_ivp(rhs, (gap0, 0.0), [v0], rtol=1e-10, atol=1e-12, max_step=roughness / 4)
+    return float(sol.y[0, -1])
+
+
 def pair_film_loss(mu: float, a: float, m: float, roughness: float, outer_cutoff: float) -> float:
     """Closing speed two equal spheres lose through the pair film before they touch (explicit, the speed
     changing little, from beyond the film's reach): m* dv = -c dh gives 6 pi mu a*^2 / m* (ln(outer_cutoff a* /
@@ -207,12 +234,13 @@ def pair_film_loss(mu: float, a: float, m: float, roughness: float, outer_cutoff
 
 
 def pair_squeeze(run_dir: Path, *, mu: float = 0.01, speed: float = 0.5, np_: int = 1,
-                 dt: float = 2.5e-7) -> PairSqueeze:
+                 dt: float = 2.5e-7, extra: Sequence[str] = ()) -> PairSqueeze:
     """Two spheres (I, J) approaching head on along x at +-speed on the pipe axis 5 mm upstream of the step
     (13 mm from the nearest wall), no drag: the film (and then the dry contact) between them only. On 2 ranks
     (processors 2 1 1, split at x = 0) the pair straddles the ranks. They start 10 % beyond the film's reach."""
-    case = wet_case(f"fluid.mu={mu!r}", f"dem.dt={dt!r}", "wet.stokes_drag=false",
-                    f"dem.processors='{np_} 1 1'", "recorders.snapshot_distance=0.02")
+    liquid = [f"fluid.mu={mu!r}"] if not any(e.startswith("fluid.") for e in extra) else []
+    case = wet_case(*liquid, f"dem.dt={dt!r}", "wet.stokes_drag=false",
+                    f"dem.processors='{np_} 1 1'", "recorders.snapshot_distance=0.02", *extra)
     assert case.dem is not None
     p = case.dem.particles
     a, wet = p.radius, case.dem.wet
