@@ -11,6 +11,7 @@ PYTEST_ARGS ?=
 # studies (make sweep / report / slurm / demo / paper)
 CONTRACTION := $(VENV)/bin/contraction
 STUDY      ?=
+BASELINE   ?=
 VELOCITIES ?= 2.5
 FLUIDS     ?= crosslinked
 REPEATS    ?= 3
@@ -47,7 +48,7 @@ _SAFE := a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J
          0 1 2 3 4 5 6 7 8 9 . , _ - + = / : @ %
 _drop = $(if $(2),$(call _drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
 _left = $(strip $(call _drop,$(1),$(_SAFE)))
-WORD_VARS := CASE RUN NP STUDY VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER SRUN_MPI \
+WORD_VARS := CASE RUN NP STUDY BASELINE VELOCITIES FLUIDS REPEATS SEED0 PRESET J RUNS SUBMIT TIME PARTITION LAUNCHER SRUN_MPI \
              DEMO_J PAPER_J CONV_LEVELS CONV_SEEDS CONV_RATIO WET_SEEDS WET_J
 LIST_VARS := SET PYTEST_ARGS BENCH_ARGS SCALING_ARGS
 $(foreach v,$(WORD_VARS),$(if $(or $(call _left,$($(v))),$(word 2,$($(v)))),$(error make: $(v)='$($(v))': \
@@ -109,7 +110,7 @@ sweep: need-study setup
 	$(CONTRACTION) sweep $(SWEEP_ARGS) -j $(J)
 
 report: need-study setup
-	$(CONTRACTION) report --study $(STUDY) --runs-dir $(RUNS)
+	$(CONTRACTION) report --study $(STUDY) --runs-dir $(RUNS) $(if $(BASELINE),--baseline $(BASELINE))
 
 slurm: need-study setup
 	$(CONTRACTION) sweep $(SWEEP_ARGS) --render-only

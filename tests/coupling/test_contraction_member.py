@@ -254,7 +254,7 @@ def test_wet_contacts_keep_the_particles_off_the_wall_in_the_crosslinked_liquid(
     dry = _first_contacts(serial)
     assert len(dry) >= 5
     dry_vn = np.abs((dry[["vx_in", "vy_in", "vz_in"]].to_numpy() * dry[["nx", "ny", "nz"]].to_numpy()).sum(axis=1))
-    assert np.median(dry_vn) > 0.2
+    assert np.median(dry_vn) > 0.5
     wet_contacts = _first_contacts(run)
     if len(wet_contacts):
         vn = np.abs((wet_contacts[["vx_in", "vy_in", "vz_in"]].to_numpy()

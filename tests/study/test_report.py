@@ -124,3 +124,23 @@ def test_failed_report_keeps_the_previous_one(tiny_study, tmp_path):
     assert len(r.stderr.strip().splitlines()) == 1 and r.stderr.startswith("contraction: error:")
     assert (runs / STUDY / "report" / "report.md").read_text() == before
     assert not list((runs / STUDY).glob(".report.*"))
+
+
+def test_report_against_a_baseline_study(tiny_study, tmp_path):
+    """--baseline adds the wet-vs-dry section: per group both studies' rows labelled with the contact model the
+    members recorded, the base-minus-crosslinked difference of both against the experiment, the profile figure.
+    Here the baseline is a copy of the same (dry) study: the two rows of each group are the same."""
+    runs = tmp_path / "runs"
+    shutil.copytree(tiny_study.study_dir, runs / STUDY, ignore=shutil.ignore_patterns("CFD", "flow", "snapshots.csv"))
+    shutil.copytree(runs / STUDY, runs / "base")
+    r = contraction("report", "--study", STUDY, "--runs-dir", runs, "--baseline", "base")
+    assert r.returncode == 0, r.stderr
+    md = (runs / STUDY / "report" / "report.md").read_text()
+    sec = _section(md, "Wet contacts against the paper's dry contacts")
+    assert "baseline study `base`" in sec and "this study dry, baseline dry" in sec
+    rows = [ln for ln in sec.splitlines() if ln.startswith("| crosslinked | 2.5 |")]
+    assert len(rows) == 2 and rows[0].split("|")[4:] == rows[1].split("|")[4:]
+    assert "| 2.5 | 11.96 |" in sec
+    assert (runs / STUDY / "report" / "figures" / "wet_vs_dry_profiles.png").stat().st_size > 10_000
+    bad = contraction("report", "--study", STUDY, "--runs-dir", runs, "--baseline", "nope")
+    assert bad.returncode != 0 and "--baseline nope: no such study" in bad.stderr
