@@ -181,7 +181,8 @@ void Lubrication::pairForces(int nLocal, double** fExt, bool count)
     {
         for (int d = 0; d < 3; ++d) c[d] = (long long)std::floor(x[d]/h);
     };
-    for (auto& kv : cells_) kv.second.clear();
+    // rebuilt every step: the cells the particles occupy now (the release moves through the pipe)
+    cells_.clear();
     for (int i = 0; i < nAll; ++i)
     {
         long long c[3];

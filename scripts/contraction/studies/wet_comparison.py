@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ..files import read_json_dict
+from ..steps.rundir import marker_wall_time
 
 #: the experiment's maximum base-minus-crosslinked depth difference (um) per inlet velocity (Fig. 8)
 EXPERIMENT_DEPTH_DIFFERENCE = {1.5: 18.37, 2.5: 11.96, 3.5: 8.43}
@@ -38,7 +39,7 @@ class GroupStats:
     landing: int
     clustered_share: float          # mean over runs
     peak_depth_um: float            # max over bins of the per-bin mean depth (paper model)
-    wall_time_s: float              # mean member wall time (the sweep's)
+    coupled_wall_time_s: float      # mean wall time of the members' coupled step (CFD-DEM, the flow excluded)
 
     def share(self, kind: str) -> float:
         total = self.bounce + self.slide + self.landing
@@ -71,7 +72,7 @@ def group_stats(run_dirs: Sequence[Path]) -> list[GroupStats]:
         firsts = pd.concat([first_contacts(d) for d in dirs], ignore_index=True)
         contacts = [s.get("contacts") or {} for s in summaries]
         depth = mean_profile(g, "depth_paper_um")
-        walls = [read_json_dict(d / "sweep.json").get("wall_time_s") for d in dirs]
+        walls = [marker_wall_time(d, "coupled") for d in dirs]
         out.append(GroupStats(
             fluid=g.fluid, velocity=float(g.velocity), runs=len(dirs),
             impacts_per_run=_mean([(s.get("counts") or {}).get("impacts_reducing_wall", math.nan) for s in summaries]),
@@ -83,7 +84,7 @@ def group_stats(run_dirs: Sequence[Path]) -> list[GroupStats]:
             landing=sum(int(c.get("landing") or 0) for c in contacts),
             clustered_share=_mean([s.get("clustered_share", math.nan) for s in summaries]),
             peak_depth_um=float(depth["mean"].max()) if len(depth) else 0.0,
-            wall_time_s=_mean(walls),
+            coupled_wall_time_s=_mean([w for w in walls if w is not None]),
         ))
     return sorted(out, key=lambda s: (s.fluid, s.velocity))
 
@@ -142,10 +143,10 @@ def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry
             rows.append([w.fluid, f"{w.velocity:g}", label, g.runs, _f(g.impacts_per_run), g.first_contacts,
                          _f(g.vn_first), _f(g.angle_first), _pct(g.share("bounce")), _pct(g.share("slide")),
                          _pct(g.share("landing")), _f(g.clustered_share), _f(g.peak_depth_um),
-                         _f(g.wall_time_s)])
+                         _f(g.coupled_wall_time_s)])
     lines += _table(["fluid", "u (m/s)", "model", "runs", "reducing-wall impacts per run", "particles touching it",
                      "first-contact v_n (m/s)", "first-contact angle (deg)", "bounces", "slides", "landings",
-                     "clustered share", "peak erosion depth (um)", "member wall time (s)"], rows)
+                     "clustered share", "peak erosion depth (um)", "coupled step wall time (s)"], rows)
     lines += ["", "Base minus crosslinked: the largest per-bin difference of the mean erosion depth (paper model, "
               "the report's exposure) over the sample, with both models, against the experiment (Fig. 8):", ""]
     diff_rows = []
