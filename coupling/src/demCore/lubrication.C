@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "lammps.h"
 #include "atom.h"
@@ -119,29 +120,107 @@ void Lubrication::addForces(long step, int nLocal, double** fExt)
             checkedGhosts_ = true;
         }
     }
+    if (!listsCurrent(nLocal)) buildLists(nLocal);
     wallForces(nLocal, fExt, count);
     if (settings_.pairs) pairForces(nLocal, fExt, count);
+}
+
+
+bool Lubrication::listsCurrent(int nLocal) const
+{
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+    if (lists_.order != AtomOrder::of(lmp_) || lists_.walls.size() != std::size_t(nLocal)) return false;
+    const int nAll = nLocal + atom.nghost;
+    const double limit = 0.25*lists_.margin*lists_.margin;
+    for (int i = 0; i < nAll; ++i)
+    {
+        const double* x = atom.x[i];
+        const double* x0 = &lists_.x0[3*std::size_t(i)];
+        const double dx = x[0] - x0[0], dy = x[1] - x0[1], dz = x[2] - x0[2];
+        if (dx*dx + dy*dy + dz*dz > limit) return false;
+    }
+    return true;
+}
+
+
+void Lubrication::buildLists(int nLocal)
+{
+    const LAMMPS_NS::Atom& atom = *lmp_->atom;
+    const int nAll = nLocal + atom.nghost;
+    double rmax = 0;
+    for (int i = 0; i < nAll; ++i) rmax = std::max(rmax, atom.radius[i]);
+    lists_.order = AtomOrder::of(lmp_);
+    lists_.margin = rmax;
+    lists_.x0.resize(3*std::size_t(nAll));
+    for (int i = 0; i < nAll; ++i)
+    {
+        for (int d = 0; d < 3; ++d) lists_.x0[3*std::size_t(i) + d] = atom.x[i][d];
+    }
+    ++lists_.builds;
+
+    // walls: a particle's film reaches a (1 + 2 outerCutoff) from its centre
+    if (rmax > binnedRadius_)
+    {
+        // a margin so that a slightly larger particle does not re-bin
+        binnedRadius_ = 1.25*rmax;
+        walls_.bin(binnedRadius_*(1 + 2*settings_.outerCutoff) + binnedRadius_);
+    }
+    lists_.walls.resize(std::size_t(nLocal));
+    for (int i = 0; i < nLocal; ++i)
+    {
+        walls_.candidates(atom.x[i], atom.radius[i]*(1 + 2*settings_.outerCutoff) + lists_.margin, lists_.walls[i]);
+    }
+
+    // pairs (i local; j local with j > i, or a ghost): centres within a_i + a_j + 2 outerCutoff a* + margin
+    lists_.pairs.clear();
+    if (!settings_.pairs || rmax <= 0) return;
+    const double h = rmax*(2 + settings_.outerCutoff) + lists_.margin;
+    std::unordered_map<long long, std::vector<int>> cells;
+    cells.reserve(2*std::size_t(nAll));
+    auto cellOf = [&](const double* x, long long c[3])
+    {
+        for (int d = 0; d < 3; ++d) c[d] = (long long)std::floor(x[d]/h);
+    };
+    for (int i = 0; i < nAll; ++i)
+    {
+        long long c[3];
+        cellOf(atom.x[i], c);
+        cells[cellKey(c[0], c[1], c[2])].push_back(i);
+    }
+    for (int i = 0; i < nLocal; ++i)
+    {
+        long long c[3];
+        cellOf(atom.x[i], c);
+        for (long long di = -1; di <= 1; ++di)
+        for (long long dj = -1; dj <= 1; ++dj)
+        for (long long dk = -1; dk <= 1; ++dk)
+        {
+            const auto it = cells.find(cellKey(c[0] + di, c[1] + dj, c[2] + dk));
+            if (it == cells.end()) continue;
+            for (const int j : it->second)
+            {
+                if (j == i || (j < nLocal && j < i)) continue;
+                const double ai = atom.radius[i], aj = atom.radius[j];
+                const double reach = ai + aj + 2*settings_.outerCutoff*ai*aj/(ai + aj) + lists_.margin;
+                double r2 = 0;
+                for (int d = 0; d < 3; ++d) r2 += (atom.x[i][d] - atom.x[j][d])*(atom.x[i][d] - atom.x[j][d]);
+                if (r2 <= reach*reach) lists_.pairs.emplace_back(i, j);
+            }
+        }
+    }
 }
 
 
 void Lubrication::wallForces(int nLocal, double** fExt, bool count)
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
-    double rmax = 0;
-    for (int i = 0; i < nLocal; ++i) rmax = std::max(rmax, atom.radius[i]);
-    if (rmax > binnedRadius_)
-    {
-        // a margin so that a slightly larger particle does not re-bin
-        binnedRadius_ = 1.25*rmax;
-        walls_.bin(binnedRadius_*(1 + 2*settings_.outerCutoff));
-    }
-
     const double dt = lmp_->update->dt;
     std::vector<WallSurfaces::Nearest> films;
     for (int i = 0; i < nLocal; ++i)
     {
         const double a = atom.radius[i];
-        walls_.nearest(atom.x[i], films);
+        if (lists_.walls[i].empty()) continue;
+        walls_.nearest(atom.x[i], lists_.walls[i], a*(1 + 2*settings_.outerCutoff), films);
         for (const WallSurfaces::Nearest& f : films)
         {
             const double gap = f.distance - a;
@@ -171,69 +250,37 @@ void Lubrication::wallForces(int nLocal, double** fExt, bool count)
 void Lubrication::pairForces(int nLocal, double** fExt, bool count)
 {
     const LAMMPS_NS::Atom& atom = *lmp_->atom;
-    const int nAll = nLocal + atom.nghost;
-    double rmax = 0;
-    for (int i = 0; i < nAll; ++i) rmax = std::max(rmax, atom.radius[i]);
-    if (rmax <= 0) return;
-    // the farthest pair film: centres 2 a + 2 outerCutoff a*, a* <= a/2
-    const double h = rmax*(2 + settings_.outerCutoff);
-    auto cellOf = [&](const double* x, long long c[3])
-    {
-        for (int d = 0; d < 3; ++d) c[d] = (long long)std::floor(x[d]/h);
-    };
-    // rebuilt every step: the cells the particles occupy now (the release moves through the pipe)
-    cells_.clear();
-    for (int i = 0; i < nAll; ++i)
-    {
-        long long c[3];
-        cellOf(atom.x[i], c);
-        cells_[cellKey(c[0], c[1], c[2])].push_back(i);
-    }
-
     const double dt = lmp_->update->dt;
-    for (int i = 0; i < nLocal; ++i)
+    for (const auto& [i, j] : lists_.pairs)
     {
-        long long c[3];
-        cellOf(atom.x[i], c);
-        for (long long di = -1; di <= 1; ++di)
-        for (long long dj = -1; dj <= 1; ++dj)
-        for (long long dk = -1; dk <= 1; ++dk)
+        // the same arithmetic on both atoms' ranks: order by id
+        const bool iFirst = atom.tag[i] < atom.tag[j];
+        const int p = iFirst ? i : j, q = iFirst ? j : i;
+        double dx[3];
+        for (int d = 0; d < 3; ++d) dx[d] = atom.x[p][d] - atom.x[q][d];
+        const double dist = std::sqrt(dx[0]*dx[0] + dx[1]*dx[1] + dx[2]*dx[2]);
+        const double ap = atom.radius[p], aq = atom.radius[q];
+        const double aStar = ap*aq/(ap + aq);
+        const double coef = pairCoefficient(dist - ap - aq, aStar);
+        if (coef == 0) continue;
+        const double mp = atom.rmass[p], mq = atom.rmass[q];
+        double n[3], vn = 0, un = 0;
+        for (int d = 0; d < 3; ++d)
         {
-            const auto it = cells_.find(cellKey(c[0] + di, c[1] + dj, c[2] + dk));
-            if (it == cells_.end()) continue;
-            for (const int j : it->second)
-            {
-                if (j == i || (j < nLocal && j < i)) continue;
-                // the same arithmetic on both atoms' ranks: order by id
-                const bool iFirst = atom.tag[i] < atom.tag[j];
-                const int p = iFirst ? i : j, q = iFirst ? j : i;
-                double dx[3];
-                for (int d = 0; d < 3; ++d) dx[d] = atom.x[p][d] - atom.x[q][d];
-                const double dist = std::sqrt(dx[0]*dx[0] + dx[1]*dx[1] + dx[2]*dx[2]);
-                const double ap = atom.radius[p], aq = atom.radius[q];
-                const double aStar = ap*aq/(ap + aq);
-                const double coef = pairCoefficient(dist - ap - aq, aStar);
-                if (coef == 0) continue;
-                const double mp = atom.rmass[p], mq = atom.rmass[q];
-                double n[3], vn = 0, un = 0;
-                for (int d = 0; d < 3; ++d)
-                {
-                    n[d] = dx[d]/dist;
-                    vn += (atom.v[p][d] - atom.v[q][d])*n[d];
-                    un += (atom.v[p][d] + dt*atom.f[p][d]/mp - atom.v[q][d] - dt*atom.f[q][d]/mq)*n[d];
-                }
-                const double mStar = mp*mq/(mp + mq);
-                const double c = 6*M_PI*filmViscosity(un, dist - ap - aq, aStar)*aStar*coef;
-                const double F = -c*un/(1 + c*dt/mStar);   // on p along n, on q against it
-                if (p < nLocal) for (int d = 0; d < 3; ++d) fExt[p][d] += F*n[d];
-                if (q < nLocal) for (int d = 0; d < 3; ++d) fExt[q][d] -= F*n[d];
-                if (count)
-                {
-                    const bool both = p < nLocal && q < nLocal;
-                    pairWork_ += (both ? 1.0 : 0.5)*F*vn*dt;
-                    if (p < nLocal) ++pairFilmSteps_;
-                }
-            }
+            n[d] = dx[d]/dist;
+            vn += (atom.v[p][d] - atom.v[q][d])*n[d];
+            un += (atom.v[p][d] + dt*atom.f[p][d]/mp - atom.v[q][d] - dt*atom.f[q][d]/mq)*n[d];
+        }
+        const double mStar = mp*mq/(mp + mq);
+        const double c = 6*M_PI*filmViscosity(un, dist - ap - aq, aStar)*aStar*coef;
+        const double F = -c*un/(1 + c*dt/mStar);   // on p along n, on q against it
+        if (p < nLocal) for (int d = 0; d < 3; ++d) fExt[p][d] += F*n[d];
+        if (q < nLocal) for (int d = 0; d < 3; ++d) fExt[q][d] -= F*n[d];
+        if (count)
+        {
+            const bool both = p < nLocal && q < nLocal;
+            pairWork_ += (both ? 1.0 : 0.5)*F*vn*dt;
+            if (p < nLocal) ++pairFilmSteps_;
         }
     }
 }

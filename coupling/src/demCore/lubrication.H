@@ -45,6 +45,9 @@ Description
     1e3 - 1e6 1/s for the paper's particles, far above the bulk flow's, so
     a shear-thinning liquid is thin in the film.
 
+    The walls' triangles and the pairs within reach come from lists rebuilt
+    when an atom has moved half their margin (one particle radius).
+
     Pairs across ranks: each rank applies the force to its own atom, from
     the same positions and velocities (the ghost copies), so the two forces
     are equal and opposite to the last bit; the ghost cut-off must reach
@@ -58,9 +61,10 @@ SourceFiles
 #ifndef demCore_lubrication_H
 #define demCore_lubrication_H
 
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
+#include "atomOrder.H"
 #include "brennerCorrection.H"
 #include "wallSurfaces.H"
 #include "wetContactModel.H"
@@ -105,8 +109,22 @@ private:
     long wallFilmSteps_ = 0;
     long pairFilmSteps_ = 0;
 
-    // pair search over local and ghost atoms
-    std::unordered_map<long long, std::vector<int>> cells_;
+    //- The film lists: per local atom the wall triangles, and the atom pairs,
+    //  within the films' reach plus a margin; kept while every atom (local and
+    //  ghost) moves less than half the margin and LIGGGHTS keeps its atom
+    //  order, so that the search runs every few tens of steps, not every step
+    struct Lists
+    {
+        AtomOrder order;
+        double margin = 0;
+        std::vector<double> x0;
+        std::vector<std::vector<int>> walls;
+        std::vector<std::pair<int, int>> pairs;
+        long builds = 0;
+    } lists_;
+
+    bool listsCurrent(int nLocal) const;
+    void buildLists(int nLocal);
 
     double fade(double gap, double full) const;
 

@@ -42,8 +42,7 @@ double** RecorderBase::stateArray(const std::string& id) const
 
 RecorderBase::AtomOrder RecorderBase::atomOrder() const
 {
-    const LAMMPS_NS::Neighbor& n = *lmp_->neighbor;
-    return {long(n.lastcall), long(n.ncalls), lmp_->atom->nlocal, lmp_->atom->nghost};
+    return AtomOrder::of(lmp_);
 }
 
 

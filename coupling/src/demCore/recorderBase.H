@@ -19,6 +19,7 @@ Description
 #include <string>
 #include <vector>
 
+#include "atomOrder.H"
 #include "recorderSettings.H"
 
 namespace LAMMPS_NS
@@ -45,21 +46,8 @@ public:
 
 protected:
 
-    //- When LIGGGHTS last re-built its neighbour lists: local and ghost atom
-    //  indices (and the ghosts themselves) only change then, so caches of
-    //  atom indices stay valid for as long as the stamp does
-    struct AtomOrder
-    {
-        long lastBuild = -1;
-        long builds = -1;
-        int nLocal = -1;
-        int nGhost = -1;
-
-        bool operator==(const AtomOrder& o) const
-        {
-            return lastBuild == o.lastBuild && builds == o.builds && nLocal == o.nLocal && nGhost == o.nGhost;
-        }
-    };
+    //- When LIGGGHTS last re-built its neighbour lists (atomOrder.H)
+    using AtomOrder = demCore::AtomOrder;
 
     LAMMPS_NS::LAMMPS* lmp_;
     RecorderSettings settings_;

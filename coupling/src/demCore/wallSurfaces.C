@@ -92,7 +92,7 @@ void WallSurfaces::bin(double reach)
 }
 
 
-void WallSurfaces::nearest(const double* x, std::vector<Nearest>& out) const
+void WallSurfaces::candidates(const double* x, double reach, std::vector<int>& out) const
 {
     out.clear();
     if (reach_ <= 0) return;
@@ -106,16 +106,33 @@ void WallSurfaces::nearest(const double* x, std::vector<Nearest>& out) const
         )
     );
     if (it == bins_.end()) return;
-
-    // the closest point of each surface
-    std::vector<Nearest> best;
     const Vec3 p = toVec(x);
     for (const int t : it->second)
     {
         const Triangle& T = tri_[t];
+        if (norm(sub(p, closestPointOnTriangle(p, T.a, T.b, T.c))) <= reach) out.push_back(t);
+    }
+}
+
+
+void WallSurfaces::nearest
+(
+    const double* x,
+    const std::vector<int>& triangles,
+    double reach,
+    std::vector<Nearest>& out
+) const
+{
+    out.clear();
+    // the closest point of each surface
+    std::vector<Nearest> best;
+    const Vec3 p = toVec(x);
+    for (const int t : triangles)
+    {
+        const Triangle& T = tri_[t];
         const Vec3 q = closestPointOnTriangle(p, T.a, T.b, T.c);
         const double dist = norm(sub(p, q));
-        if (dist > reach_) continue;
+        if (dist > reach) continue;
         auto b = std::find_if(best.begin(), best.end(), [&](const Nearest& n) { return n.surface == T.surface; });
         if (b == best.end()) best.push_back({T.surface, q, dist});
         else if (dist < b->distance) *b = {T.surface, q, dist};

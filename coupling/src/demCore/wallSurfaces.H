@@ -8,8 +8,9 @@ Description
     The walls as the wet-contact model sees them: the triangles of the same
     ASCII STL files the wall fix reads (metres), one surface per file, binned
     on a uniform grid so that the surfaces near a point are found in O(1).
-    nearest() gives, for each surface within reach of a point, its closest
-    point; where two surfaces meet at an edge the particle sees through the
+    candidates() lists the triangles within reach of a point (a particle's
+    list, kept while it moves less than the list's margin); nearest() gives,
+    for each surface within reach among them, its closest point; where two surfaces meet at an edge the particle sees through the
     same point (a convex edge: the same point on both), only one is kept, so
     the liquid film between a particle and the wall is counted once.
 
@@ -50,9 +51,18 @@ public:
     //- The reach the bins were made for (0: not binned)
     double reach() const { return reach_; }
 
-    //- The closest point of each surface within reach of x, one per distinct
-    //  contact direction (nearest first)
-    void nearest(const double* x, std::vector<Nearest>& out) const;
+    //- The triangles within reach (<= the binned reach) of x
+    void candidates(const double* x, double reach, std::vector<int>& out) const;
+
+    //- The closest point of each surface within reach of x among the given
+    //  triangles, one per distinct contact direction (nearest first)
+    void nearest
+    (
+        const double* x,
+        const std::vector<int>& triangles,
+        double reach,
+        std::vector<Nearest>& out
+    ) const;
 
     int nTriangles() const { return int(tri_.size()); }
 
