@@ -128,7 +128,8 @@ def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry
              f"This study's members use the wet-contact model (`wet.model = {s.get('model', '?')}`: the liquid film "
              f"between particle and wall and between particles, roughness {_f(s.get('roughness', math.nan))} m, "
              f"outer cut-off {_f(s.get('outer_cutoff', math.nan))} radii, film viscosity "
-             f"{_f(s.get('viscosity', math.nan))} Pa s; docs/wet-contacts.md). The baseline study `{baseline}` runs "
+             + (", ".join(f"{k} {v}" for k, v in sorted((s.get("viscosity_by_fluid") or {}).items())) or "n/a")
+             + f"; docs/wet-contacts.md). The baseline study `{baseline}` runs "
              "the same members (velocities, fluids, seeds, mesh, release) with the paper's dry contacts "
              "(restitution e_pw at every wall contact). A wall contact is an overlap with the wall; under the wet "
              "model a particle the film stops before it touches makes none. Models recorded by the members: this "
@@ -212,9 +213,21 @@ def profile_figure(dry_dirs: Sequence[Path], wet_dirs: Sequence[Path], path: Pat
 
 
 def wet_settings_of(run_dirs: Sequence[Path]) -> dict[str, Any]:
-    """The wet-contact settings the members recorded in run.json (the first member's)."""
+    """The wet-contact settings the members recorded in run.json (the first member's), with the film viscosity
+    of each fluid (``viscosity_by_fluid``: Pa s, or the power law's K, n)."""
+    out: dict[str, Any] = {}
+    by_fluid: dict[str, str] = {}
     for d in run_dirs:
-        wet = read_json_dict(d / "run.json").get("wet")
-        if isinstance(wet, Mapping):
-            return dict(wet)
-    return {}
+        run = read_json_dict(d / "run.json")
+        wet = run.get("wet")
+        if not isinstance(wet, Mapping):
+            continue
+        out = out or dict(wet)
+        fluid = str((run.get("fluid") or {}).get("name", "?"))
+        law = wet.get("power_law")
+        by_fluid[fluid] = (f"{wet['viscosity']:g} Pa s" if isinstance(wet.get("viscosity"), (int, float)) else
+                           f"K {law.get('K'):g} Pa s^n, n {law.get('n'):g} at the film's shear rate"
+                           if isinstance(law, Mapping) else "n/a")
+    if out:
+        out["viscosity_by_fluid"] = by_fluid
+    return out
