@@ -38,7 +38,7 @@ PAPER_J    ?= 2
 # the paper's dry contacts (study wet-dry) and with the wet-contact model (study wet, its flows taken from
 # wet-dry's); the wet study's report compares the two (docs/wet-contacts.md)
 WET_SEEDS  ?= 3
-WET_J      ?= 1
+WET_J      ?= 2
 
 # Every variable that reaches a shell is checked before any command runs: letters, digits and . , _ - + = / : @ %
 # only, one word each, except the lists SET, PYTEST_ARGS, BENCH_ARGS, SCALING_ARGS (words separated by spaces) and K (a pytest

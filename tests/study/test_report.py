@@ -8,7 +8,6 @@ import shutil
 
 import pandas as pd
 import pytest
-
 from contraction.studies.report import FIGURES
 
 from .conftest import BAD, GOOD, STUDY, contraction, read_json

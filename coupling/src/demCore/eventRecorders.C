@@ -10,7 +10,7 @@
 #include "input.h"
 #include "modify.h"
 #include "update.h"
-#include "fix_external.h"
+#include "externalCallback.H"
 
 namespace demCore
 {
@@ -27,27 +27,13 @@ EventRecorders::EventRecorders(void* lmp, MPI_Comm comm, const RecorderSettings&
     if (settings_.collisions) recorders_.emplace_back(new CollisionRecorder(lmp_, settings_));
     recorders_.emplace_back(new SnapshotWriter(lmp_, settings_));  // header-only table without snapshots
 
-    LAMMPS_NS::Modify& modify = *lmp_->modify;
-    if (modify.find_fix(recorderFixId) < 0)
-    {
-        const std::string cmd = std::string("fix ") + recorderFixId + " all external pf/callback 1 1";
-        lmp_->input->one(cmd.c_str());
-    }
-    auto* fix = dynamic_cast<LAMMPS_NS::FixExternal*>(modify.fix[modify.find_fix(recorderFixId)]);
-    if (!fix)
-    {
-        throw std::runtime_error(std::string("demCore: fix ") + recorderFixId + " is not a fix external");
-    }
-    fix->set_callback(&EventRecorders::callback, this);
+    attachExternalCallback(lmp_, recorderFixId, &EventRecorders::callback, this);
 }
 
 
 void EventRecorders::callback(void* self, std::int64_t step, int nLocal, int*, double**, double** fExt)
 {
-    for (int i = 0; i < nLocal; ++i)
-    {
-        fExt[i][0] = fExt[i][1] = fExt[i][2] = 0;
-    }
+    zeroExternal(nLocal, fExt);
     static_cast<EventRecorders*>(self)->evaluate(long(step));
 }
 

@@ -2,11 +2,7 @@
 
 #include <stdexcept>
 
-#include "lammps.h"
-#include "input.h"
-#include "modify.h"
-#include "fix.h"
-#include "fix_external.h"
+#include "externalCallback.H"
 
 namespace demCore
 {
@@ -46,27 +42,13 @@ WetContactModel::WetContactModel(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const We
     comm_(comm),
     settings_(settings)
 {
-    LAMMPS_NS::Modify& modify = *lmp_->modify;
-    if (modify.find_fix(wetFixId) < 0)
-    {
-        const std::string cmd = std::string("fix ") + wetFixId + " all external pf/callback 1 1";
-        lmp_->input->one(cmd.c_str());
-    }
-    auto* fix = dynamic_cast<LAMMPS_NS::FixExternal*>(modify.fix[modify.find_fix(wetFixId)]);
-    if (!fix)
-    {
-        throw std::runtime_error(std::string("demCore: fix ") + wetFixId + " is not a fix external");
-    }
-    fix->set_callback(&WetContactModel::callback, this);
+    attachExternalCallback(lmp_, wetFixId, &WetContactModel::callback, this);
 }
 
 
 void WetContactModel::callback(void* self, std::int64_t step, int nLocal, int*, double**, double** fExt)
 {
-    for (int i = 0; i < nLocal; ++i)
-    {
-        fExt[i][0] = fExt[i][1] = fExt[i][2] = 0;
-    }
+    zeroExternal(nLocal, fExt);
     static_cast<WetContactModel*>(self)->addForces(long(step), nLocal, fExt);
 }
 
