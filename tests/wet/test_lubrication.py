@@ -113,7 +113,7 @@ def test_dry_model_is_unchanged_by_the_option(tmp_path, dem_driver):
     ("wet.film=1", "unknown parameter wet.film; allowed:"),
 ])
 def test_bad_wet_settings_are_named(override, text):
-    with pytest.raises(CaseError, match=None) as err:
+    with pytest.raises(CaseError) as err:
         case_with(override)
     assert text in str(err.value)
 

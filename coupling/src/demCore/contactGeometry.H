@@ -2,8 +2,9 @@
     demCore: the DEM side of the CFD-DEM erosion toolkit (plain C++17, MPI, LIGGGHTS)
 
 Description
-    Small geometric helpers of the recorders: the closest point of a triangle
-    to a point, and the distance of a point from the target (the reducing
+    Small geometric helpers of the recorders and the wet-contact model: the
+    closest point of a triangle to a point, the key of a grid cell, and the
+    distance of a point from the target (the reducing
     wall: the annulus z = targetZ, targetRInner <= r <= targetROuter).
 
 \*---------------------------------------------------------------------------*/
@@ -59,6 +60,14 @@ inline Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, 
 
     const double denom = 1.0/(va + vb + vc);
     return add(a, add(scale(ab, vb*denom), scale(ac, vc*denom)));
+}
+
+//- The key of grid cell (i, j, k) in a hash map of cells: 21 bits per index
+//  (+-1e6 cells around the origin)
+inline long long gridCellKey(long long i, long long j, long long k)
+{
+    const long long off = 1LL << 20;
+    return ((i + off) << 42) | ((j + off) << 21) | (k + off);
 }
 
 //- Distance of point x from the target annulus

@@ -7,10 +7,11 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "contactGeometry.H"
+
 #include "lammps.h"
 #include "atom.h"
 #include "comm.h"
-#include "modify.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -25,18 +26,6 @@ static const WetContactModel::Add addLubrication
         return std::unique_ptr<WetContactModel>(new Lubrication(lmp, comm, s));
     }
 );
-
-
-namespace
-{
-
-long long cellKey(long long i, long long j, long long k)
-{
-    const long long off = 1LL << 20;
-    return ((i + off) << 42) | ((j + off) << 21) | (k + off);
-}
-
-} // End anonymous namespace
 
 
 Lubrication::Lubrication(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const WetContactSettings& settings)
@@ -156,7 +145,6 @@ void Lubrication::buildLists(int nLocal)
     {
         for (int d = 0; d < 3; ++d) lists_.x0[3*std::size_t(i) + d] = atom.x[i][d];
     }
-    ++lists_.builds;
 
     // walls: a particle's film reaches a (1 + 2 outerCutoff) from its centre
     if (rmax > binnedRadius_)
@@ -185,7 +173,7 @@ void Lubrication::buildLists(int nLocal)
     {
         long long c[3];
         cellOf(atom.x[i], c);
-        cells[cellKey(c[0], c[1], c[2])].push_back(i);
+        cells[gridCellKey(c[0], c[1], c[2])].push_back(i);
     }
     for (int i = 0; i < nLocal; ++i)
     {
@@ -195,7 +183,7 @@ void Lubrication::buildLists(int nLocal)
         for (long long dj = -1; dj <= 1; ++dj)
         for (long long dk = -1; dk <= 1; ++dk)
         {
-            const auto it = cells.find(cellKey(c[0] + di, c[1] + dj, c[2] + dk));
+            const auto it = cells.find(gridCellKey(c[0] + di, c[1] + dj, c[2] + dk));
             if (it == cells.end()) continue;
             for (const int j : it->second)
             {

@@ -120,7 +120,6 @@ private:
         std::vector<double> x0;
         std::vector<std::vector<int>> walls;
         std::vector<std::pair<int, int>> pairs;
-        long builds = 0;
     } lists_;
 
     bool listsCurrent(int nLocal) const;

@@ -56,14 +56,6 @@ WallSurfaces::WallSurfaces(const std::vector<std::string>& files)
 }
 
 
-long long WallSurfaces::key(long long i, long long j, long long k) const
-{
-    // 21 bits per index: +-1e6 cells of the reach
-    const long long off = 1LL << 20;
-    return ((i + off) << 42) | ((j + off) << 21) | (k + off);
-}
-
-
 void WallSurfaces::bin(double reach)
 {
     if (!(reach > 0))
@@ -87,7 +79,7 @@ void WallSurfaces::bin(double reach)
         for (long long i = lo[0]; i <= hi[0]; ++i)
             for (long long j = lo[1]; j <= hi[1]; ++j)
                 for (long long k = lo[2]; k <= hi[2]; ++k)
-                    bins_[key(i, j, k)].push_back(t);
+                    bins_[gridCellKey(i, j, k)].push_back(t);
     }
 }
 
@@ -98,7 +90,7 @@ void WallSurfaces::candidates(const double* x, double reach, std::vector<int>& o
     if (reach_ <= 0) return;
     const auto it = bins_.find
     (
-        key
+        gridCellKey
         (
             (long long)std::floor(x[0]/cell_),
             (long long)std::floor(x[1]/cell_),

@@ -78,8 +78,6 @@ private:
     double reach_ = 0;
     double cell_ = 0;
     std::unordered_map<long long, std::vector<int>> bins_;
-
-    long long key(long long i, long long j, long long k) const;
 };
 
 } // End namespace demCore

@@ -19,7 +19,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import math
 import os
 import shutil
 import subprocess
@@ -28,11 +27,12 @@ import tempfile
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 from ..config.caseconfig import same_mesh
 from ..files import read_json_dict
 from ..steps.rundir import STEPS, marker_wall_time, member_state, read_status
+from .markdown import finite_number, fmt, md_table
 from .study import Member, StudyError, read_study, require_study, study_members
 from .templates import render
 
@@ -133,41 +133,12 @@ def read_claims(path: Path) -> list[dict[str, str]]:
 
 
 # ------------------------------------------------------------------------------------------- pure parts
-def _num(text: Any) -> float | None:
-    try:
-        v = float(text)
-    except (TypeError, ValueError):
-        return None
-    return v if math.isfinite(v) else None
-
-
-def fmt(v: Any, digits: int = 4) -> str:
-    if v is None or v == "":
-        return "n/a"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    x = _num(v)
-    if x is None:
-        return str(v) if not (isinstance(v, float) and math.isnan(v)) else "n/a"
-    return f"{x:.{digits}g}"
-
-
 def _int(v: float) -> str:
     return str(int(round(v)))
 
 
 def _within(text: str) -> str:
     return {"True": "yes", "False": "no"}.get(str(text), "n/a")
-
-
-def _cell(text: Any) -> str:
-    return str(text).replace("|", "\\|").replace("\n", " ")
-
-
-def md_table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> list[str]:
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    lines += ["| " + " | ".join(_cell(c) for c in row) + " |" for row in rows]
-    return lines
 
 
 def group_key(info: MemberInfo) -> tuple[str, float]:
@@ -314,8 +285,8 @@ def depth_difference_section(claims: Sequence[Mapping[str, str]], members: Seque
     by_id = {c.get("id", ""): c for c in claims}
     table = []
     for c in sorted((c for c in claims if c.get("id", "").startswith("exp-dmax-")),
-                    key=lambda c: _num(c.get("inlet_velocity")) or 0.0):
-        u = _num(c.get("inlet_velocity"))
+                    key=lambda c: finite_number(c.get("inlet_velocity")) or 0.0):
+        u = finite_number(c.get("inlet_velocity"))
         n_base = sum(1 for m in members if group_key(m) == ("base", u))
         n_cross = sum(1 for m in members if group_key(m) == ("crosslinked", u))
         ratio = by_id.get(f"exp-dratio-{c.get('inlet_velocity')}", {})

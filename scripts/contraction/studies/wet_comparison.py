@@ -20,6 +20,7 @@ import pandas as pd
 
 from ..files import read_json_dict
 from ..steps.rundir import marker_wall_time
+from .markdown import fmt, md_table
 
 #: the experiment's maximum base-minus-crosslinked depth difference (um) per inlet velocity (Fig. 8)
 EXPERIMENT_DEPTH_DIFFERENCE = {1.5: 18.37, 2.5: 11.96, 3.5: 8.43}
@@ -103,8 +104,8 @@ def depth_differences(run_dirs: Sequence[Path]) -> dict[float, float]:
     return out
 
 
-def _f(v: float, digits: int = 3) -> str:
-    return "n/a" if not isinstance(v, (int, float)) or not math.isfinite(v) else f"{v:.{digits}g}"
+def _f(v: float) -> str:
+    return fmt(v, 3)
 
 
 def _pct(v: float) -> str:
@@ -145,7 +146,7 @@ def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry
                          _f(g.vn_first), _f(g.angle_first), _pct(g.share("bounce")), _pct(g.share("slide")),
                          _pct(g.share("landing")), _f(g.clustered_share), _f(g.peak_depth_um),
                          _f(g.coupled_wall_time_s)])
-    lines += _table(["fluid", "u (m/s)", "model", "runs", "reducing-wall impacts per run", "particles touching it",
+    lines += md_table(["fluid", "u (m/s)", "model", "runs", "reducing-wall impacts per run", "particles touching it",
                      "first-contact v_n (m/s)", "first-contact angle (deg)", "bounces", "slides", "landings",
                      "clustered share", "peak erosion depth (um)", "coupled step wall time (s)"], rows)
     lines += ["", "Base minus crosslinked: the largest per-bin difference of the mean erosion depth (paper model, "
@@ -154,23 +155,17 @@ def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry
     for u in sorted(set(EXPERIMENT_DEPTH_DIFFERENCE) | set(dry_diff) | set(wet_diff)):
         exp = EXPERIMENT_DEPTH_DIFFERENCE.get(u, math.nan)
         dd, wd = dry_diff.get(u, math.nan), wet_diff.get(u, math.nan)
-        diff_rows.append([f"{u:g}", _f(exp, 4), _f(dd), _f(wd),
+        diff_rows.append([f"{u:g}", fmt(exp, 4), _f(dd), _f(wd),
                           _f(dd / dry_diff[2.5]) if 2.5 in dry_diff and dry_diff[2.5] > 0 else "n/a",
                           _f(wd / wet_diff[2.5]) if 2.5 in wet_diff and wet_diff[2.5] > 0 else "n/a",
                           _f(exp / EXPERIMENT_DEPTH_DIFFERENCE[2.5])])
-    lines += _table(["u (m/s)", "experiment (um)", f"baseline, {base} (um)", f"this study, {this} (um)",
+    lines += md_table(["u (m/s)", "experiment (um)", f"baseline, {base} (um)", f"this study, {this} (um)",
                      "baseline ratio to 2.5 m/s", "this study's ratio to 2.5 m/s", "experiment ratio"], diff_rows)
     if figure:
         lines += ["", f"![Normal impact velocity and angle along the reducing wall, dry and wet]({figure})", "",
                   "Normal impact velocity and impact angle of the reducing-wall impacts per 0.25 mm bin along the "
                   "wall (L from the inner edge), mean over the runs: the baseline dashed, this study solid."]
     return lines + [""]
-
-
-def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> list[str]:
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
-    return out
 
 
 def profile_figure(dry_dirs: Sequence[Path], wet_dirs: Sequence[Path], path: Path) -> Path:

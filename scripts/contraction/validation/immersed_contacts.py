@@ -24,6 +24,7 @@ from typing import Any, Sequence
 import numpy as np
 import pandas as pd
 
+from .. import ROOT
 from ..config.caseconfig import Case, load_case
 from ..steps.dem import Particle, render_dem, run_driver, single_impact
 from .wet_contacts import (
@@ -33,7 +34,7 @@ from .wet_contacts import (
     legendre_restitution,
 )
 
-DEFAULT_CASE = Path(__file__).resolve().parents[3] / "cases" / "contraction" / "case.toml"
+DEFAULT_CASE = ROOT / "cases" / "contraction" / "case.toml"
 
 #: the set-up every run shares: no gravity unless asked, the wet model on with the liquid at rest, one rank
 BASE_SET = ("dem.gravity=[0.0, 0.0, 0.0]", "wet.model='lubrication'", "wet.stokes_drag=true",
