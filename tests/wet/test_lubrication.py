@@ -32,9 +32,12 @@ def test_approach_speed_follows_brenner(approach, gap):
     assert approach.speed[k] < stokes / 1.5
 
 
-def test_approach_ends_at_the_roughness(approach):
-    """Below the roughness gap the force is held: the sphere reaches the wall (the dry contact takes over)."""
-    assert approach.gap_over_a.min() < 0.05
+def test_approach_ends_at_the_asperities_contact(approach):
+    """The film is the contact gap plus the roughness thick: the sphere reaches the asperities' contact (film
+    thickness = roughness) with a finite speed, and the dry contact takes over."""
+    case = ic.wet_case()
+    rough_over_a = case.dem.wet.roughness / case.dem.particles.radius
+    assert approach.gap_over_a.min() == pytest.approx(rough_over_a, rel=0.01)
     assert approach.speed[-1] > 0
 
 
@@ -43,20 +46,56 @@ def restitution(tmp_path_factory, dem_driver):
     return ic.restitution_curve(tmp_path_factory.mktemp("restitution"), ic.TEST_STOKES)
 
 
-def test_immersed_restitution_follows_legendre(restitution, tmp_path):
-    """The paper's wall (e_pw = 0.36): within 0.1 of e_dry exp(-35/St) for St >= 20, no rebound for St < 5."""
+def test_immersed_restitution_follows_the_rough_sphere_theory(restitution):
+    """The paper's wall (e_pw = 0.36): the DEM's effective restitution is the creeping-flow theory of a rigid rough
+    sphere, e = e_dry - (1 + e_dry) Lambda / St, at every St, across the rebound threshold too (measured: within
+    0.002)."""
     df = restitution
     assert df["e_dry"].iloc[0] == pytest.approx(0.36, abs=0.02)
-    high = df[df["St"] >= 20]
-    low = df[df["St"] < 5]
-    assert len(high) >= 5 and len(low) >= 2
-    worst = (high["e"] - high["legendre"]).abs().max()
-    assert worst <= 0.1, df.to_string()
-    assert (low["e"] < 0.05).all(), df.to_string()
+    assert (df["e"] - df["rough_sphere"]).abs().max() <= 0.01, df.to_string()
+    rebound = df[df["e"] > 0]
+    assert len(rebound) >= 6 and len(df[(df["e"] == 0) & (df["St"] > 20)]) >= 2   # the threshold is in the grid
+
+
+def test_immersed_restitution_against_legendre(restitution, tmp_path):
+    """Against the Legendre et al. fit e_dry exp(-35/St): no rebound below St = 5, and within 0.1 for St >= 20
+    except just below the rough sphere's rebound threshold, St_c = 29 for the paper's wall and roughness, where the
+    theory itself has no rebound and the fit already 0.10 - 0.11 (docs/wet-contacts.md): there the DEM is within
+    0.11, and that window is narrow (St 27 - 30)."""
+    df = restitution
+    low, high = df[df["St"] < 5], df[df["St"] >= 20]
+    assert len(low) >= 2 and (low["e"] < 0.05).all(), df.to_string()
+    off = (high["e"] - high["legendre"]).abs()
+    theory_off = (high["rough_sphere"] - high["legendre"]).abs()
+    window = high[theory_off > 0.1]
+    assert (off[theory_off <= 0.1] <= 0.1).all(), df.to_string()
+    assert off.max() <= 0.11, df.to_string()
+    assert window["St"].between(27.0, 30.0).all(), df.to_string()
     # it does rebound at large St, and the wet restitution stays below the dry one
     assert high["e"].iloc[-1] > 0.3 and (df["e"] < df["e_dry"]).all()
     png = ic.restitution_figure({"e_pw = 0.36": df}, tmp_path / "restitution.png")
     assert png.stat().st_size > 10_000
+
+
+def test_nearly_elastic_sphere_follows_the_theory(tmp_path, dem_driver):
+    """e_dry = 0.97 (the experiments' glass and steel): the DEM follows the rough sphere's theory here too, below
+    and above its threshold (St_c = 15.7)."""
+    df = ic.restitution_curve(tmp_path, (15.0, 20.0, 30.0, 100.0), e_pw=0.97)
+    assert df["e_dry"].iloc[0] == pytest.approx(0.97, abs=0.01)
+    assert (df["e"] - df["rough_sphere"]).abs().max() <= 0.01, df.to_string()
+    assert df["e"].iloc[0] == 0 and (df["e"].iloc[1:] > 0).all()
+
+
+def test_undecided_rebound_is_not_called_no_rebound():
+    """A track that ends while the particle still has the speed to reach the film's edge is undecided (None); one
+    that cannot reach it any more is a rebound of 0."""
+    gap = np.array([3.0, 1.0, 0.1, 0.0, 0.1, 0.5])          # in, contact, out to 0.5 radii
+    v = np.array([1.0, 0.9, 0.5, 0.0, -0.2, -0.1])          # towards the wall positive
+    tau, a = 1e-3, 1e-3                                       # the speed 0.1 m/s carries 0.1 radii at most
+    assert ic.rebound_speed(gap, v, 2.0, tau, a) == 0.0
+    assert ic.rebound_speed(gap, v, 2.0, 100 * tau, a) is None
+    crossing = np.append(gap, 2.5), np.append(v, -0.05)
+    assert ic.rebound_speed(*crossing, 2.0, tau, a) == pytest.approx(0.0625)
 
 
 @pytest.mark.parametrize("np_", [1, 2])

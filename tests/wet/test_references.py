@@ -1,6 +1,7 @@
 """The references the wet-contact model (issue 15) will be held to, checked against what they were published
 with: Brenner's (1961) table of the wall correction, the near-contact expansion of Cox & Brenner (1967), the far
-field of Lorentz, and the Legendre et al. (2006) restitution fit at its defining points."""
+field of Lorentz, the Legendre et al. (2006) restitution fit at its defining points, and the rigid rough sphere's
+impact theory against its thin-gap limit."""
 
 from __future__ import annotations
 
@@ -9,8 +10,9 @@ import math
 import numpy as np
 import pytest
 
-from contraction.validation.wet_contacts import (approach_velocity, brenner_correction, impact_stokes_number,
-                                                 legendre_restitution, lubrication_correction)
+from contraction.validation.wet_contacts import (approach_velocity, brenner_correction, film_resistance_integral,
+                                                 impact_stokes_number, legendre_restitution, lubrication_correction,
+                                                 rough_sphere_restitution)
 
 #: Brenner 1961, Table 1: alpha = arccosh(h/a) -> lambda
 BRENNER_TABLE = {0.5: 9.2518, 1.0: 3.0361, 1.5: 1.8375, 2.0: 1.4129, 2.5: 1.2220, 3.0: 1.1253}
@@ -59,3 +61,30 @@ def test_legendre_fit():
         legendre_restitution(0.0, 0.9)
     with pytest.raises(ValueError):
         brenner_correction(1.0)
+
+
+@pytest.mark.parametrize("r", [1e-3, 1e-2])
+def test_film_resistance_joins_the_thin_gap_limit(r):
+    """Over a thin gap g (g, r << a) Cox & Brenner's expansion integrates in closed form:
+    ln((g + r)/r) + (1/5)[(x)(1 - ln x)] from r to g + r + 0.971 g."""
+    g = 5 * r
+    def antiderivative(x):
+        return math.log(x) + 0.2 * x * (1 - math.log(x)) + 0.971 * x
+    expected = antiderivative(g + r) - antiderivative(r)
+    assert film_resistance_integral(r, g) == pytest.approx(expected, rel=0.3 * g * math.log(1 / r) + 1e-3)
+    # lambda > 1 everywhere (Stokes' drag at least), and the film grows as ln(1/r) when the roughness shrinks
+    assert film_resistance_integral(r, 2.0) > film_resistance_integral(r, 1.0) + 1.0
+    assert film_resistance_integral(r / 10, 2.0) - film_resistance_integral(r, 2.0) == pytest.approx(
+        math.log(10), rel=0.05)
+
+
+def test_rough_sphere_restitution_threshold_and_limit():
+    lam = film_resistance_integral(0.01, 2.0)
+    for e_dry in (0.36, 0.97):
+        st_c = (1 + e_dry) * lam / e_dry
+        assert rough_sphere_restitution(st_c * 0.999, e_dry, roughness_over_a=0.01, measured_at=2.0) == 0.0
+        assert rough_sphere_restitution(st_c * 1.01, e_dry, roughness_over_a=0.01, measured_at=2.0) > 0.0
+        assert rough_sphere_restitution(1e7, e_dry, roughness_over_a=0.01, measured_at=2.0) == pytest.approx(
+            e_dry, abs=1e-5)
+    with pytest.raises(ValueError):
+        film_resistance_integral(0.0, 2.0)

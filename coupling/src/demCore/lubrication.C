@@ -46,7 +46,7 @@ double Lubrication::fade(double gap, double full) const
 double Lubrication::filmViscosity(double vn, double gap, double radius) const
 {
     if (!(settings_.powerLawK > 0)) return settings_.viscosity;
-    const double delta = std::max(gap, settings_.roughness);
+    const double delta = filmGap(gap);
     // (27/16) sqrt(2/3) = 1.37783...: the largest wall shear rate of the squeeze film
     const double rate = 1.3778379803155376*std::abs(vn)*std::sqrt(radius/delta)/delta;
     const double mu = rate > 0 ? settings_.powerLawK*std::pow(rate, settings_.powerLawN - 1) : settings_.viscosityMax;
@@ -59,7 +59,7 @@ double Lubrication::wallCoefficient(double gap, double radius) const
     if (gap <= 0) return 0;
     const double w = fade(gap, settings_.outerCutoff*radius);
     if (w == 0) return 0;
-    return w*(lambda_(std::max(gap, settings_.roughness)/radius) - 1.0);
+    return w*(lambda_(filmGap(gap)/radius) - 1.0);
 }
 
 
@@ -68,7 +68,7 @@ double Lubrication::pairCoefficient(double gap, double reducedRadius) const
     if (gap <= 0) return 0;
     const double w = fade(gap, settings_.outerCutoff*reducedRadius);
     if (w == 0) return 0;
-    return w*reducedRadius/std::max(gap, settings_.roughness);
+    return w*reducedRadius/filmGap(gap);
 }
 
 

@@ -18,10 +18,11 @@ Description
           F = -6 pi mu a*^2 v_n / delta,
       v_n the normal relative velocity, equal and opposite on the two.
 
-    Both act in full for roughness <= delta <= outerCutoff x (a or a*), fade
-    linearly to zero at twice that gap, are held at their value at the
-    roughness gap below it (the asperities touch) and vanish in overlap,
-    where the dry Hertz-Mindlin contact takes over.
+    delta is the film's thickness, the gap between the mean surfaces: the
+    contact gap (to the asperity tips, zero where the dry Hertz-Mindlin
+    contact begins) plus the roughness. Both act in full for contact gaps up
+    to outerCutoff x (a or a*), fade linearly to zero at twice that gap and
+    vanish in overlap, where the dry contact acts alone.
 
     The force is implicit in the gap velocity: with the coefficient
     c = F/v_n, the mass m (pairs: the reduced mass), the half-step normal
@@ -41,7 +42,7 @@ Description
     radius a (pairs: a*) closing at v_n has its largest wall shear rate
         g = (27/16) sqrt(2/3) |v_n| sqrt(a/delta)/delta,
     at r^2 = 2 a delta/3 (film thickness h = delta + r^2/(2a), radial flow
-    rate pi r^2 v_n, parabolic profile), with delta held at the roughness:
+    rate pi r^2 v_n, parabolic profile):
     1e3 - 1e6 1/s for the paper's particles, far above the bulk flow's, so
     a shear-thinning liquid is thin in the film.
 
@@ -127,7 +128,12 @@ private:
 
     double fade(double gap, double full) const;
 
-    //- The film's viscosity at a closing speed over a gap (held) under radius a
+    //- The film's thickness: the gap between the mean surfaces, the contact
+    //  gap (to the asperity tips, where the dry contact begins) plus the
+    //  roughness
+    double filmGap(double gap) const { return gap + settings_.roughness; }
+
+    //- The film's viscosity at a closing speed over a contact gap, radius a
     double filmViscosity(double vn, double gap, double radius) const;
     void wallForces(int nLocal, double** fExt, bool count);
     void pairForces(int nLocal, double** fExt, bool count);

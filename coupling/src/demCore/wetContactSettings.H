@@ -13,9 +13,10 @@ Description
                      a power-law liquid (K [Pa s^n] > 0): the film's
                      viscosity is K g^(n-1) at the film's own shear rate g,
                      clipped to [viscosityMin, viscosityMax] (lubrication.H)
-        roughness    surface gap [m] below which the asperities touch: the
-                     film force is held at its value there until the
-                     surfaces meet, and in overlap only the dry contact acts
+        roughness    gap [m] between the mean surfaces when the asperities
+                     touch (the dry contact begins): the film's thickness is
+                     the contact gap plus it; in overlap only the dry
+                     contact acts
         outerCutoff  gap in particle radii (pairs: reduced radii) up to which
                      the film force acts in full; it fades linearly to zero
                      at twice that gap

@@ -102,8 +102,9 @@ class Recorders:
 class WetContacts:
     """The liquid film between a particle and a wall or another particle (docs/wet-contacts.md)."""
     model: str = "none"         # none (the paper's dry contacts) | lubrication (demCore::Lubrication)
-    roughness: float = 3e-6     # gap (m) where the asperities touch: the film force is held below it, the dry
-                                # Hertz contact takes over in overlap (sintered proppant: ~1 % of the radius)
+    roughness: float = 3e-6     # gap (m) between the mean surfaces when the asperities touch, where the dry
+                                # Hertz contact begins: the film is the contact gap plus it thick (sintered
+                                # proppant: ~1 % of the radius)
     outer_cutoff: float = 2.0   # gap in radii (pairs: reduced radii) up to which the film force acts in full;
                                 # it fades linearly to zero at twice that gap
     pairs: bool = True          # also between particles (the leading squeeze-film term)

@@ -32,6 +32,7 @@ from .wet_contacts import (
     brenner_correction,
     impact_stokes_number,
     legendre_restitution,
+    rough_sphere_restitution,
 )
 
 DEFAULT_CASE = ROOT / "cases" / "contraction" / "case.toml"
@@ -59,7 +60,7 @@ def wall_gap(case: Case, z: np.ndarray) -> np.ndarray:
 # --------------------------------------------------------------------------------------- approach
 @dataclass(frozen=True)
 class Approach:
-    gap_over_a: np.ndarray      # surface gap / radius at each DEM step
+    gap_over_a: np.ndarray      # the film's thickness (mean surfaces: contact gap + roughness) / radius per step
     speed: np.ndarray           # approach speed (m/s)
     brenner: np.ndarray         # Brenner's quasi-steady speed at the same gaps
     force: float                # the constant force (N)
@@ -69,29 +70,30 @@ class Approach:
 def approach(run_dir: Path, *, mu: float = 0.375, accel: float = 100.0, start_gap: float = 3.0,
              dt: float = 2e-6, np_: int = 1) -> Approach:
     """A sphere (layer I) starting at rest start_gap radii below the reducing wall, pushed onto it by the constant
-    force m accel (gravity along +z): its speed against Brenner's quasi-steady speed. Inertia is negligible when
-    the response time m / (6 pi mu a) is short against the time the speed takes to change (accel = 100 m/s2 in the
-    crosslinked liquid: < 0.5 % down to 0.05 radii)."""
+    force m accel (gravity along +z): its speed against Brenner's quasi-steady speed at the film's thickness (the
+    gap between the mean surfaces, the gap of Brenner's smooth sphere), down to the asperities' contact. Inertia
+    is negligible when the response time m / (6 pi mu a) is short against the time the speed takes to change
+    (accel = 100 m/s2 in the crosslinked liquid: < 0.5 % down to 0.05 radii)."""
     case = wet_case(f"fluid.mu={mu!r}", f"dem.dt={dt!r}", f"dem.gravity=[0.0, 0.0, {accel!r}]")
     assert case.dem is not None
     p = case.dem.particles
-    a = p.radius
+    a, rough = p.radius, case.dem.wet.roughness
     (x0, y0, _), = [q.x for q in single_impact(case.geometry, p, 90.0, 1.0, gap=start_gap * a)]
     z0 = case.geometry.z_step - a - start_gap * a
     particles = [Particle(1, "I", (x0, y0, z0), (0.0, 0.0, 0.0))]
     force = p.mass * accel
-    # time to reach 0.02 radii: the quasi-steady speed integrated (with 20 % to spare)
-    gaps = np.geomspace(0.02, start_gap, 400)
-    t_end = 1.2 * np.trapezoid(1.0 / approach_velocity(force, mu, a, a + gaps * a), gaps * a)
+    # time to reach the asperities' contact: the quasi-steady speed integrated (with 20 % to spare)
+    films = np.geomspace(rough, start_gap * a + rough, 400)
+    t_end = 1.2 * np.trapezoid(1.0 / approach_velocity(force, mu, a, a + films), films)
     steps = int(t_end / dt)
     render_dem(case, run_dir, particles)
     run_driver(run_dir / "DEM", steps, np_, steps)
     tr = _track(run_dir)
-    gap = wall_gap(case, tr["z"].to_numpy()) / a
+    gap = wall_gap(case, tr["z"].to_numpy())
     speed = tr["vz"].to_numpy()
     keep = gap > 0
-    brenner = approach_velocity(force, mu, a, a + gap[keep] * a)
-    return Approach(gap[keep], speed[keep], brenner, force, mu)
+    film = gap[keep] + rough
+    return Approach(film / a, speed[keep], approach_velocity(force, mu, a, a + film), force, mu)
 
 
 # --------------------------------------------------------------------------------------- impacts
@@ -118,12 +120,36 @@ def _crossing(gap: np.ndarray, v: np.ndarray, level: float, inward: bool) -> flo
     return None
 
 
+class UndecidedRebound(RuntimeError):
+    """The run ended before the rebound was decided (the particle neither crossed the film's edge nor provably
+    stopped short of it)."""
+
+
+def rebound_speed(gap: np.ndarray, v: np.ndarray, level: float, tau: float, a: float) -> float | None:
+    """The outward speed where the gap (radii) passes level after the closest approach; 0 when the particle
+    provably cannot reach it: out of contact, with no force but the liquid's (no gravity) and the contact's, which
+    returns at most the speed it meets the wall with, it can travel at most s tau further, s its speed (Stokes' drag
+    alone; the film only adds resistance); None when the track ends before either is decided. v is the velocity
+    towards the wall (positive inwards)."""
+    out = _crossing(gap, v, level, inward=False)
+    if out is not None:
+        return -out
+    g_end, s_end = float(gap[-1]), abs(float(v[-1]))
+    if g_end > 0 and g_end + s_end * tau / a < level:
+        return 0.0
+    return None
+
+
 def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float | None = None,
-                    dt: float = 2.5e-7, extra: Sequence[str] = ()) -> ImmersedImpact:
+                    dt: float = 2.5e-7, extra: Sequence[str] = (), max_extensions: int = 5) -> ImmersedImpact:
     """A sphere launched normally onto the reducing wall from 10 % beyond the film's reach (gap 2.2 x
     outer_cutoff radii) in a liquid of viscosity mu at rest; the restitution is the normal speed leaving over that
     entering where the film acts in full (gap outer_cutoff radii). dt = 2.5e-7 s resolves the Hertz contact
-    (~100 steps)."""
+    (~100 steps).
+
+    A slow rebound near the threshold takes many response times to cross the edge: the run is sized for a
+    rebound at a third of the launch speed and run again, twice as long each time, until the rebound is decided
+    (rebound_speed), at most max_extensions times; then UndecidedRebound."""
     sets = [f"fluid.mu={mu!r}", f"dem.dt={dt!r}", *extra]
     if e_pw is not None:
         sets.append(f"materials.e_pw={e_pw!r}")
@@ -138,19 +164,27 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
     tau = p.mass / (6 * math.pi * mu * a)
     t_end = min(3 * 2 * 1.1 * edge * a / speed + 2e-4, 2.0 * 3 * tau + 2 * 1.1 * edge * a / speed)
     steps = max(1000, int(t_end / dt))
-    render_dem(case, run_dir, particles)
-    run_driver(run_dir / "DEM", steps, 1, steps)
-    tr = _track(run_dir)
-    gap = wall_gap(case, tr["z"].to_numpy()) / a
-    v = tr["vz"].to_numpy()
-    v_in = _crossing(gap, v, wet.outer_cutoff, inward=True)
-    v_out = _crossing(gap, v, wet.outer_cutoff, inward=False)
-    if v_in is None:
-        # stopped by the drag before the film: St of the launch speed is far below any rebound
-        v_in = 0.0
-    e = max(0.0, -v_out / v_in) if (v_out is not None and v_in > 0) else 0.0
+    for _ in range(max_extensions + 1):
+        render_dem(case, run_dir, particles)
+        run_driver(run_dir / "DEM", steps, 1, steps)
+        tr = _track(run_dir)
+        gap = wall_gap(case, tr["z"].to_numpy()) / a
+        v = tr["vz"].to_numpy()
+        v_in = _crossing(gap, v, wet.outer_cutoff, inward=True)
+        if v_in is None:
+            # stopped by the drag before the film: St of the launch speed is far below any rebound
+            v_in, v_out = 0.0, 0.0
+            break
+        v_out = rebound_speed(gap, v, wet.outer_cutoff, tau, a)
+        if v_out is not None:
+            break
+        steps *= 2
+    else:
+        raise UndecidedRebound(f"immersed impact in {run_dir} (mu = {mu:g} Pa s): the rebound is not decided "
+                               f"after {steps // 2} steps")
+    e = max(0.0, v_out / v_in) if v_in > 0 else 0.0
     st = float(impact_stokes_number(p.rho, max(v_in, 1e-30), p.d, mu))
-    return ImmersedImpact(st, e, v_in, -(v_out or 0.0), mu, float(gap.min()))
+    return ImmersedImpact(st, e, v_in, v_out, mu, float(gap.min()))
 
 
 def viscosity_for_stokes(stokes: float, *, rho_p: float, d: float, speed: float) -> float:
@@ -162,10 +196,11 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
                       speed: float = 1.0, extra: Sequence[str] = ()) -> pd.DataFrame:
     """Immersed impacts at the launch Stokes numbers (viscosity varied at the given speed); with the dry
     restitution of the same set-up (no liquid: wet.model = none, no drag) as e_dry. Columns: St (at the film's
-    edge), e, e_dry, legendre (the fit at St), v_in, v_out, mu, min_gap_over_a."""
-    probe = wet_case()
+    edge), e, e_dry, legendre (the fit at St), rough_sphere (the rigid rough sphere's theory at St, with the case's
+    roughness, measured where e is), v_in, v_out, mu, min_gap_over_a, roughness_over_a, measured_at (radii)."""
+    probe = wet_case(*extra)
     assert probe.dem is not None
-    p = probe.dem.particles
+    p, wet = probe.dem.particles, probe.dem.wet
     dry = dry_restitution(work_dir / "dry", e_pw=e_pw, speed=speed)
     rows = []
     for st in stokes:
@@ -173,7 +208,11 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
         r = immersed_impact(work_dir / f"St{st:g}", mu=mu, speed=speed, e_pw=e_pw, extra=extra)
         rows.append({"St_launch": st, "St": r.stokes, "e": r.restitution, "e_dry": dry,
                      "legendre": float(legendre_restitution(max(r.stokes, 1e-9), dry)),
-                     "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a})
+                     "rough_sphere": float(rough_sphere_restitution(max(r.stokes, 1e-9), dry,
+                                                                    roughness_over_a=wet.roughness / p.radius,
+                                                                    measured_at=wet.outer_cutoff)),
+                     "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a,
+                     "roughness_over_a": wet.roughness / p.radius, "measured_at": wet.outer_cutoff})
     return pd.DataFrame(rows)
 
 
@@ -206,7 +245,7 @@ class PairSqueeze:
 def power_law_pair_closing(v0: float, *, K: float, n: float, mu_min: float, mu_max: float, a: float, m: float,
                            roughness: float, outer_cutoff: float, gap0: float) -> float:
     """The closing speed two equal spheres keep at contact in a power-law liquid, from the film's equation of
-    motion integrated over the gap (m* dV/dh = c(V, h), c = 6 pi mu a*^2 w(h) / max(h, h_r)), the film viscosity
+    motion integrated over the gap (m* dV/dh = c(V, h), c = 6 pi mu a*^2 w(h) / (h + h_r)), the film viscosity
     K g^(n-1) clipped, at the shear rate g = (27/16) sqrt(2/3) V sqrt(a*/delta)/delta of the squeeze film."""
     from scipy.integrate import solve_ivp
 
@@ -215,7 +254,7 @@ def power_law_pair_closing(v0: float, *, K: float, n: float, mu_min: float, mu_m
 
     def rhs(h: float, y: np.ndarray) -> list[float]:
         v = max(float(y[0]), 0.0)
-        delta = max(h, roughness)
+        delta = h + roughness
         w = 1.0 if h <= full else max(0.0, (2 * full - h) / full)
         rate = 27 / 16 * math.sqrt(2 / 3) * v * math.sqrt(a_star / delta) / delta
         mu = min(max(K * rate ** (n - 1) if rate > 0 else mu_max, mu_min), mu_max)
@@ -227,11 +266,13 @@ def power_law_pair_closing(v0: float, *, K: float, n: float, mu_min: float, mu_m
 
 def pair_film_loss(mu: float, a: float, m: float, roughness: float, outer_cutoff: float) -> float:
     """Closing speed two equal spheres lose through the pair film before they touch (explicit, the speed
-    changing little, from beyond the film's reach): m* dv = -c dh gives 6 pi mu a*^2 / m* (ln(outer_cutoff a* /
-    roughness) + 2 ln 2), a* = a/2, m* = m/2 (held below the roughness: +1; the linear fade from outer_cutoff a*
-    to twice that: 2 ln 2 - 1)."""
+    changing little, from beyond the film's reach): m* dv = -c dh with c = 6 pi mu a*^2 / (h + r) (h the contact
+    gap, r the roughness) gives 6 pi mu a*^2 / m* (ln((F + r) / r) + (2F + r) / F ln((2F + r) / (F + r)) - 1),
+    F = outer_cutoff a*, a* = a/2, m* = m/2 (the second and third terms: the linear fade from F to 2F)."""
     a_star, m_star = a / 2, m / 2
-    return 6 * math.pi * mu * a_star**2 / m_star * (math.log(outer_cutoff * a_star / roughness) + 2 * math.log(2))
+    F, r = outer_cutoff * a_star, roughness
+    film = math.log((F + r) / r) + (2 * F + r) / F * math.log((2 * F + r) / (F + r)) - 1.0
+    return 6 * math.pi * mu * a_star**2 / m_star * film
 
 
 def pair_squeeze(run_dir: Path, *, mu: float = 0.01, speed: float = 0.5, np_: int = 1,
@@ -267,14 +308,17 @@ def pair_squeeze(run_dir: Path, *, mu: float = 0.01, speed: float = 0.5, np_: in
 
 
 # --------------------------------------------------------------------------------------- figure
-#: the launch Stokes numbers of the validation (a 1-2-5 series) and of the figure's denser curve
-TEST_STOKES = (1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
-FIGURE_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 70.0, 100.0, 200.0, 500.0, 1000.0)
+#: the launch Stokes numbers of the validation (a 1-2-5 series, dense across the rebound threshold of both dry
+#: restitutions) and of the figure's curves
+TEST_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 22.0, 25.0, 28.0, 30.0, 32.0, 35.0, 40.0, 50.0, 100.0, 200.0,
+               500.0, 1000.0)
+FIGURE_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 17.0, 20.0, 22.0, 25.0, 28.0, 30.0, 32.0, 35.0, 40.0, 45.0, 50.0,
+                 70.0, 100.0, 200.0, 500.0, 1000.0)
 
 
 def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     """e against St for each curve (label -> restitution_curve table), with the Legendre et al. fit at each
-    curve's e_dry and its +-0.1 band; written to path (PNG)."""
+    curve's e_dry and its +-0.1 band and the rigid rough sphere's theory; written to path (PNG)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -286,6 +330,10 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
         fit = legendre_restitution(st, e_dry)
         ax.plot(st, fit, color=colour, lw=1.2, label=f"Legendre et al. 2006, e_dry = {e_dry:.2f}")
         ax.fill_between(st, fit - 0.1, fit + 0.1, color=colour, alpha=0.12, lw=0)
+        theory = rough_sphere_restitution(st, e_dry, roughness_over_a=float(df["roughness_over_a"].iloc[0]),
+                                          measured_at=float(df["measured_at"].iloc[0]))
+        ax.plot(st, theory, color=colour, lw=1.0, ls="--",
+                label=f"rigid rough sphere, creeping flow (theory), e_dry = {e_dry:.2f}")
         shown = df[df["St"] > 0.5]
         ax.plot(shown["St"], shown["e"], "o", color=colour, ms=5, label=f"toolkit, {label}")
     ax.set_xscale("log")
@@ -349,6 +397,8 @@ def write_validation(out: Path) -> dict[str, Any]:
         "approach_max_error": float(np.max(np.abs(ap.speed[in_band] / ap.brenner[in_band] - 1))),
         "restitution_max_error_St_ge_20": {label: float((df[df["St"] >= 20]["e"] - df[df["St"] >= 20]["legendre"])
                                                         .abs().max()) for label, df in curves.items()},
+        "restitution_max_error_from_theory": {label: float((df["e"] - df["rough_sphere"]).abs().max())
+                                              for label, df in curves.items()},
         "pair_loss": {"measured": pair.closing_in - pair.closing_at_contact, "film_impulse": pair.expected_loss},
         "pair_momentum_drift": pair.momentum_drift,
     }

@@ -9,6 +9,9 @@ before the wet-contact model they are to check).
     impact_stokes_number(...)         St = rho_p v d / (9 mu) (Joseph et al. 2001; Gondret et al. 2002)
     legendre_restitution(St, e_dry)   e / e_dry = exp(-35 / St), the fit of Legendre et al. (2006, Chem. Eng. Sci.
                                       61, 3543) to immersed normal impacts
+    rough_sphere_restitution(...)     the creeping-flow theory of a rigid rough sphere's immersed impact
+                                      (Davis, Serayssol & Hinch 1986, their rigid limit; Barnocky & Davis 1988):
+                                      e = e_dry - (1 + e_dry) Lambda / St, with Brenner's exact resistance
 
 h is the distance from the sphere's centre to the wall, a its radius.
 """
@@ -73,3 +76,36 @@ def legendre_restitution(stokes: float | np.ndarray, e_dry: float) -> np.ndarray
     if np.any(st <= 0):
         raise ValueError("the Stokes number must be positive")
     return e_dry * np.exp(-35.0 / st)
+
+
+def film_resistance_integral(roughness_over_a: float, measured_at: float) -> float:
+    """Lambda = integral of lambda((x + r)/a + 1) over the contact gap x/a from 0 to measured_at: the momentum
+    (in units of 6 pi mu a^2 v / v) a rigid sphere of roughness r loses to the liquid at rest between the gap
+    measured_at radii and the asperities' contact, where the gap between the mean surfaces is r. Brenner's
+    lambda is the whole resistance: Stokes' drag plus the wall's."""
+    from scipy.integrate import quad
+
+    r = float(roughness_over_a)
+    if not 0 < r < 1 or measured_at <= 0:
+        raise ValueError(f"roughness/a = {r:g} must be in (0, 1) and measured_at = {measured_at:g} > 0")
+    marks = [x for x in (10 * r, 0.1, 1.0) if x < measured_at]
+    value, _ = quad(lambda x: float(brenner_correction(1.0 + x + r)), 0.0, measured_at, points=marks or None,
+                    limit=400)
+    return float(value)
+
+
+def rough_sphere_restitution(stokes: float | np.ndarray, e_dry: float, *, roughness_over_a: float,
+                             measured_at: float) -> np.ndarray:
+    """Effective restitution of a rigid rough sphere's normal impact on a wall through a liquid at rest, in
+    creeping flow, the speeds taken at the gap measured_at radii in and out, St that of the speed in.
+
+    The resistance is linear in the speed, so m dv = -6 pi mu a lambda dx: the sphere loses the same speed
+    v Lambda / St on the way in and on the way out (Lambda = film_resistance_integral; 1/St = 9 mu / (2 rho_p a
+    v)); at contact the dry restitution acts. So e = e_dry - (1 + e_dry) Lambda / St, and no rebound below
+    St_c = (1 + e_dry) Lambda / e_dry (Davis, Serayssol & Hinch 1986, J. Fluid Mech. 163, their rigid limit with
+    the roughness cut-off; Barnocky & Davis 1988)."""
+    st = np.asarray(stokes, dtype=float)
+    if np.any(st <= 0):
+        raise ValueError("the Stokes number must be positive")
+    lam = film_resistance_integral(roughness_over_a, measured_at)
+    return np.maximum(0.0, e_dry - (1.0 + e_dry) * lam / st)
