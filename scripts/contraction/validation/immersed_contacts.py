@@ -164,6 +164,8 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
     tau = p.mass / (6 * math.pi * mu * a)
     t_end = min(3 * 2 * 1.1 * edge * a / speed + 2e-4, 2.0 * 3 * tau + 2 * 1.1 * edge * a / speed)
     steps = max(1000, int(t_end / dt))
+    # without the drag nothing bounds the travel: a rebound is decided only by crossing the edge
+    tau_bound = tau if wet.stokes_drag else math.inf
     for _ in range(max_extensions + 1):
         render_dem(case, run_dir, particles)
         run_driver(run_dir / "DEM", steps, 1, steps)
@@ -175,7 +177,7 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
             # stopped by the drag before the film: St of the launch speed is far below any rebound
             v_in, v_out = 0.0, 0.0
             break
-        v_out = rebound_speed(gap, v, wet.outer_cutoff, tau, a)
+        v_out = rebound_speed(gap, v, wet.outer_cutoff, tau_bound, a)
         if v_out is not None:
             break
         steps *= 2
