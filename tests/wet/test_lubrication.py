@@ -1,6 +1,6 @@
 """The wet-contact model (demCore::Lubrication) through the real demDriver in the contraction's walls: the approach
-of a sphere under a constant force against Brenner (1961), immersed normal impacts against the Legendre et al.
-(2006) fit, and the pair film's momentum balance on 1 and 2 ranks."""
+of a sphere under a constant force against Brenner (1961), immersed normal impacts against the rigid rough sphere's
+creeping-flow theory and the Legendre et al. (2006) fit, and the pair film's momentum balance on 1 and 2 ranks."""
 
 from __future__ import annotations
 
@@ -49,7 +49,7 @@ def restitution(tmp_path_factory, dem_driver):
 def test_immersed_restitution_follows_the_rough_sphere_theory(restitution):
     """The paper's wall (e_pw = 0.36): the DEM's effective restitution is the creeping-flow theory of a rigid rough
     sphere, e = e_dry - (1 + e_dry) Lambda / St, at every St, across the rebound threshold too (measured: within
-    0.002)."""
+    0.003)."""
     df = restitution
     assert df["e_dry"].iloc[0] == pytest.approx(0.36, abs=0.02)
     assert (df["e"] - df["rough_sphere"]).abs().max() <= 0.01, df.to_string()
@@ -70,7 +70,7 @@ def test_immersed_restitution_against_legendre(restitution, tmp_path):
     window = high[theory_off > 0.1]
     assert (off[theory_off <= 0.1] <= 0.1).all(), df.to_string()
     assert off.max() <= 0.11, df.to_string()
-    assert window["St"].between(27.0, 30.5).all(), df.to_string()
+    assert len(window) >= 1 and window["St"].between(27.0, 30.5).all(), df.to_string()
     # it does rebound at large St, and the wet restitution stays below the dry one
     assert high["e"].iloc[-1] > 0.3 and (df["e"] < df["e_dry"]).all()
     png = ic.restitution_figure({"e_pw = 0.36": df}, tmp_path / "restitution.png")

@@ -9,10 +9,15 @@ import math
 
 import numpy as np
 import pytest
-
-from contraction.validation.wet_contacts import (approach_velocity, brenner_correction, film_resistance_integral,
-                                                 impact_stokes_number, legendre_restitution, lubrication_correction,
-                                                 rough_sphere_restitution)
+from contraction.validation.wet_contacts import (
+    approach_velocity,
+    brenner_correction,
+    film_resistance_integral,
+    impact_stokes_number,
+    legendre_restitution,
+    lubrication_correction,
+    rough_sphere_restitution,
+)
 
 #: Brenner 1961, Table 1: alpha = arccosh(h/a) -> lambda
 BRENNER_TABLE = {0.5: 9.2518, 1.0: 3.0361, 1.5: 1.8375, 2.0: 1.4129, 2.5: 1.2220, 3.0: 1.1253}
@@ -65,8 +70,8 @@ def test_legendre_fit():
 
 @pytest.mark.parametrize("r", [1e-3, 1e-2])
 def test_film_resistance_joins_the_thin_gap_limit(r):
-    """Over a thin gap g (g, r << a) Cox & Brenner's expansion integrates in closed form:
-    ln((g + r)/r) + (1/5)[(x)(1 - ln x)] from r to g + r + 0.971 g."""
+    """Over a thin gap g (g, r << a) Cox & Brenner's expansion lambda = 1/x + (1/5) ln(1/x) + 0.971 (x the film
+    thickness over a) integrates in closed form: [ln x + (1/5) x (1 - ln x) + 0.971 x] from x = r to g + r."""
     g = 5 * r
     def antiderivative(x):
         return math.log(x) + 0.2 * x * (1 - math.log(x)) + 0.971 * x
@@ -79,6 +84,14 @@ def test_film_resistance_joins_the_thin_gap_limit(r):
 
 
 def test_rough_sphere_restitution_threshold_and_limit():
+    # the defaults' Lambda (3 um on a 0.325 mm radius, measured at 2 radii), from the same quadrature done
+    # by the trapezoid rule on a graded grid
+    r = 3e-6 / 3.25e-4
+    x = np.concatenate([[0.0], np.geomspace(1e-5, 0.1, 500), np.linspace(0.1, 2.0, 200)[1:]])
+    lam = brenner_correction(1 + x + r)
+    trapezoid = float(np.sum(np.diff(x) * 0.5 * (lam[1:] + lam[:-1])))
+    assert film_resistance_integral(r, 2.0) == pytest.approx(trapezoid, rel=1e-3)
+    assert film_resistance_integral(r, 2.0) == pytest.approx(7.727, abs=2e-3)
     lam = film_resistance_integral(0.01, 2.0)
     for e_dry in (0.36, 0.97):
         st_c = (1 + e_dry) * lam / e_dry

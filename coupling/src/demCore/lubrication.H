@@ -31,7 +31,7 @@ Description
         F = -c u_n / (1 + c dt/m),   u_n = v_n + dt f_n/m,
     the film force at the velocity the step ends with (backward Euler): it
     never reverses the approach however thin the gap (c dt/m reaches ~1 at
-    the roughness gap in the crosslinked liquid; explicit, it would
+    the asperities' contact in the crosslinked liquid; explicit, it would
     oscillate), and under a steady force f it gives the steady v_n = f/c.
     The fix is defined after the DEM input's fixes, so f holds the pair,
     wall, body and coupling forces of the step.
@@ -79,11 +79,12 @@ public:
 
     Lubrication(LAMMPS_NS::LAMMPS* lmp, MPI_Comm comm, const WetContactSettings& settings);
 
-    //- The film force coefficient c/(6 pi mu a) of a wall gap (lambda - 1,
-    //  faded and held as described above); 0 outside the film
+    //- The film force coefficient c/(6 pi mu a) of a contact gap (lambda - 1
+    //  at the film's thickness, faded as described above); 0 outside the film
+    //  and in overlap
     double wallCoefficient(double gap, double radius) const;
 
-    //- The same for a pair: a*/delta (faded, held); 0 outside the film
+    //- The same for a pair: a*/delta (faded); 0 outside the film and in overlap
     double pairCoefficient(double gap, double reducedRadius) const;
 
     //- Write outputDir/wetContacts.json: steps with a film, the work the

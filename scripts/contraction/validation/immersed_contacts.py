@@ -148,7 +148,7 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
     (~100 steps).
 
     A slow rebound near the threshold takes many response times to cross the edge: the run is sized for a
-    rebound at a third of the launch speed and run again, twice as long each time, until the rebound is decided
+    rebound at about a tenth of the launch speed and run again, twice as long each time, until the rebound is decided
     (rebound_speed), at most max_extensions times; then UndecidedRebound."""
     sets = [f"fluid.mu={mu!r}", f"dem.dt={dt!r}", *extra]
     if e_pw is not None:
@@ -164,8 +164,8 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
     tau = p.mass / (6 * math.pi * mu * a)
     t_end = min(3 * 2 * 1.1 * edge * a / speed + 2e-4, 2.0 * 3 * tau + 2 * 1.1 * edge * a / speed)
     steps = max(1000, int(t_end / dt))
-    # without the drag nothing bounds the travel: a rebound is decided only by crossing the edge
-    tau_bound = tau if wet.stokes_drag else math.inf
+    # without the drag, or with a body force, nothing bounds the travel: only crossing the edge decides
+    tau_bound = tau if wet.stokes_drag and not any(case.dem.dem.gravity) else math.inf
     for _ in range(max_extensions + 1):
         render_dem(case, run_dir, particles)
         run_driver(run_dir / "DEM", steps, 1, steps)
@@ -366,7 +366,7 @@ def approach_figure(result: Approach, path: Path) -> Path:
     ax.loglog(g[keep], result.brenner[keep], "-", lw=1.2, label="Brenner 1961, F / (6 pi mu a lambda)")
     stokes = result.brenner[keep] * brenner_correction(1.0 + g[keep])
     ax.loglog(g[keep], stokes, ":", lw=1.2, label="Stokes, no wall: F / (6 pi mu a)")
-    ax.set_xlabel("surface gap / radius")
+    ax.set_xlabel("film thickness (contact gap + roughness) / radius")
     ax.set_ylabel("approach speed (m/s)")
     ax.set_title(f"Sphere pushed onto the reducing wall, mu = {result.mu:g} Pa s")
     ax.grid(True, which="both", alpha=0.3)

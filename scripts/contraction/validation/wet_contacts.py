@@ -80,7 +80,7 @@ def legendre_restitution(stokes: float | np.ndarray, e_dry: float) -> np.ndarray
 
 def film_resistance_integral(roughness_over_a: float, measured_at: float) -> float:
     """Lambda = integral of lambda((x + r)/a + 1) over the contact gap x/a from 0 to measured_at: the momentum
-    (in units of 6 pi mu a^2 v / v) a rigid sphere of roughness r loses to the liquid at rest between the gap
+    (in units of 6 pi mu a^2) a rigid sphere of roughness r loses to the liquid at rest between the gap
     measured_at radii and the asperities' contact, where the gap between the mean surfaces is r. Brenner's
     lambda is the whole resistance: Stokes' drag plus the wall's."""
     from scipy.integrate import quad
