@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 from ..config.caseconfig import CaseError, parse_case, same_mesh
-from ..files import atomic_write_text
+from ..files import atomic_write_text, save_figure
 from ..steps.events import first_contact_rows
 from .gci import grid_convergence
 from .study import StudyError, common_raw, members_of, sweep, sweep_spec
@@ -268,9 +268,7 @@ def profiles_figure(profiles: Sequence[pd.DataFrame], rows: Sequence[Mapping[str
         ax.set_xlabel("L, distance from the inner edge along the reducing wall (mm)")
     axes[0, 0].legend(fontsize=8)
     fig.suptitle("Mesh convergence: per-bin profiles over the seeds")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def _fmt(v: Any) -> str:

@@ -18,7 +18,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..files import read_json_dict
+from ..files import read_json_dict, save_figure
 from ..steps.rundir import marker_wall_time
 from .markdown import fmt, md_table
 
@@ -200,11 +200,7 @@ def profile_figure(dry_dirs: Sequence[Path], wet_dirs: Sequence[Path], path: Pat
             ax.set_title(f"{fluid}")
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=7)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def wet_settings_of(run_dirs: Sequence[Path]) -> dict[str, Any]:

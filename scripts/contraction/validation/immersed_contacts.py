@@ -26,6 +26,7 @@ import pandas as pd
 
 from .. import ROOT
 from ..config.caseconfig import Case, load_case
+from ..files import save_figure
 from ..steps.dem import Particle, render_dem, run_driver, single_impact
 from .wet_contacts import (
     approach_velocity,
@@ -346,11 +347,7 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     ax.set_title("Immersed normal impacts on the reducing wall (DEM, wet contacts)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def approach_figure(result: Approach, path: Path) -> Path:
@@ -371,11 +368,7 @@ def approach_figure(result: Approach, path: Path) -> Path:
     ax.set_title(f"Sphere pushed onto the reducing wall, mu = {result.mu:g} Pa s")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def write_validation(out: Path) -> dict[str, Any]:
