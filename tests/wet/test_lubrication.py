@@ -58,19 +58,23 @@ def test_immersed_restitution_follows_the_rough_sphere_theory(restitution):
 
 
 def test_immersed_restitution_against_legendre(restitution, tmp_path):
-    """Against the Legendre et al. fit e_dry exp(-35/St): no rebound below St = 5, and within 0.1 for St >= 20
-    except just below the rough sphere's rebound threshold, St_c = 29 for the paper's wall and roughness, where the
-    theory itself has no rebound and the fit already 0.10 - 0.11 (docs/wet-contacts.md): there the DEM is within
-    0.11, and that window is narrow (St 27.3 - 30.3)."""
+    """Against the Legendre et al. fit e_dry exp(-35/St*), at each impact's St* = (rho_p + rho_f/2) v d / (9 mu),
+    the fit's own variable with the liquid's added mass (1.28 St here): no rebound below St = 5; for St >= 20
+    within 0.1 wherever the rigid rough sphere's theory (the model's physics, without added mass) is; that is all
+    but St 21.4 - 36, the window below and just above the theory's threshold St_c = 29, where the fit is 0.10 -
+    0.16 and the model rebounds less (docs/wet-contacts.md): there the DEM is within 0.15 of it."""
     df = restitution
+    assert (df["St_star"] / df["St"]).to_numpy() == pytest.approx(1 + 0.5 * 1020.0 / 1850.0, rel=1e-9)
     low, high = df[df["St"] < 5], df[df["St"] >= 20]
     assert len(low) >= 2 and (low["e"] < 0.05).all(), df.to_string()
     off = (high["e"] - high["legendre"]).abs()
     theory_off = (high["rough_sphere"] - high["legendre"]).abs()
     window = high[theory_off > 0.1]
     assert (off[theory_off <= 0.1] <= 0.1).all(), df.to_string()
-    assert off.max() <= 0.11, df.to_string()
-    assert len(window) >= 1 and window["St"].between(27.0, 30.5).all(), df.to_string()
+    assert off.max() <= 0.15, df.to_string()
+    assert len(window) >= 3 and window["St"].between(21.0, 36.5).all(), df.to_string()
+    # in the window the model rebounds less than the fit: it is the fit that lies above
+    assert (window["legendre"] > window["e"]).all(), df.to_string()
     # it does rebound at large St, and the wet restitution stays below the dry one
     assert high["e"].iloc[-1] > 0.3 and (df["e"] < df["e_dry"]).all()
     png = ic.restitution_figure({"e_pw = 0.36": df}, tmp_path / "restitution.png")

@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 from contraction.validation.wet_contacts import (
+    added_mass_stokes_number,
     approach_velocity,
     brenner_correction,
     film_resistance_integral,
@@ -56,6 +57,14 @@ def test_stokes_numbers_of_the_paper_case():
     # the issue's figures: 0.65 mm ceramsite, 1850 kg/m3 at 1 m/s: St ~ 0.4 crosslinked (0.375 Pa s), ~5 base
     assert impact_stokes_number(1850.0, 1.0, 0.65e-3, 0.375) == pytest.approx(0.356, rel=1e-2)
     assert impact_stokes_number(1850.0, 1.0, 0.65e-3, 0.026) == pytest.approx(5.14, rel=1e-2)
+
+
+def test_added_mass_stokes_number():
+    # Legendre et al.'s St*: the sphere's inertia with half its volume of liquid; no liquid inertia gives St
+    st = impact_stokes_number(1850.0, 1.0, 0.65e-3, 0.026)
+    assert added_mass_stokes_number(1850.0, 1020.0, 1.0, 0.65e-3, 0.026) == pytest.approx(st * (1850 + 510) / 1850)
+    assert added_mass_stokes_number(1850.0, 0.0, 1.0, 0.65e-3, 0.026) == pytest.approx(st)
+    assert added_mass_stokes_number(1850.0, 1020.0, 1.0, 0.65e-3, 0.026, 1.0) == pytest.approx(st * 2870 / 1850)
 
 
 def test_legendre_fit():

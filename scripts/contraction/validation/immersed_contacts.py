@@ -29,6 +29,7 @@ from ..config.caseconfig import Case, load_case
 from ..files import save_figure
 from ..steps.dem import Particle, render_dem, run_driver, single_impact
 from .wet_contacts import (
+    added_mass_stokes_number,
     approach_velocity,
     brenner_correction,
     impact_stokes_number,
@@ -199,23 +200,27 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
                       speed: float = 1.0, extra: Sequence[str] = ()) -> pd.DataFrame:
     """Immersed impacts at the launch Stokes numbers (viscosity varied at the given speed); with the dry
     restitution of the same set-up (no liquid: wet.model = none, no drag) as e_dry. Columns: St (at the film's
-    edge), e, e_dry, legendre (the fit at St), rough_sphere (the rigid rough sphere's theory at St, with the case's
-    roughness, measured where e is), v_in, v_out, mu, min_gap_over_a, roughness_over_a, measured_at (radii)."""
+    edge), St_star (the same impact's St* with the liquid's added mass, the variable of Legendre et al.'s fit), e,
+    e_dry, legendre (the fit at St*: what a real sphere of these properties does), rough_sphere (the rigid rough
+    sphere's theory at St, with the case's roughness, measured where e is), rough_sphere_added_mass (the same
+    theory for a sphere that carries its added mass outside the contact: at St*), v_in, v_out, mu,
+    min_gap_over_a, roughness_over_a, measured_at (radii)."""
     probe = wet_case(*extra)
     assert probe.dem is not None
-    p, wet = probe.dem.particles, probe.dem.wet
+    p, wet, rho_f = probe.dem.particles, probe.dem.wet, probe.fluid.rho
     dry = dry_restitution(work_dir / "dry", e_pw=e_pw, speed=speed)
     rows = []
     for st in stokes:
         mu = viscosity_for_stokes(st, rho_p=p.rho, d=p.d, speed=speed)
         r = immersed_impact(work_dir / f"St{st:g}", mu=mu, speed=speed, e_pw=e_pw, extra=extra)
-        rows.append({"St_launch": st, "St": r.stokes, "e": r.restitution, "e_dry": dry,
-                     "legendre": float(legendre_restitution(max(r.stokes, 1e-9), dry)),
-                     "rough_sphere": float(rough_sphere_restitution(max(r.stokes, 1e-9), dry,
-                                                                    roughness_over_a=wet.roughness / p.radius,
-                                                                    measured_at=wet.outer_cutoff)),
-                     "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a,
-                     "roughness_over_a": wet.roughness / p.radius, "measured_at": wet.outer_cutoff})
+        st_in = max(r.stokes, 1e-9)
+        st_star = float(added_mass_stokes_number(p.rho, rho_f, max(r.v_in, 1e-30), p.d, mu))
+        theory = {"roughness_over_a": wet.roughness / p.radius, "measured_at": wet.outer_cutoff}
+        rows.append({"St_launch": st, "St": r.stokes, "St_star": st_star, "e": r.restitution, "e_dry": dry,
+                     "legendre": float(legendre_restitution(max(st_star, 1e-9), dry)),
+                     "rough_sphere": float(rough_sphere_restitution(st_in, dry, **theory)),
+                     "rough_sphere_added_mass": float(rough_sphere_restitution(max(st_star, 1e-9), dry, **theory)),
+                     "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a, **theory})
     return pd.DataFrame(rows)
 
 
@@ -321,7 +326,8 @@ FIGURE_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 17.0, 20.0, 22.0, 25.0, 28.0, 30.0, 
 
 def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     """e against St for each curve (label -> restitution_curve table), with the Legendre et al. fit at each
-    curve's e_dry and its +-0.1 band and the rigid rough sphere's theory; written to path (PNG)."""
+    curve's e_dry and its +-0.1 band (evaluated at the same impact's St*, with the added mass), the rigid rough
+    sphere's theory (the DEM's physics), and that theory with the added mass; written to path (PNG)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -330,13 +336,18 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     st = np.geomspace(1.0, 2000.0, 300)
     for (label, df), colour in zip(curves.items(), ("tab:blue", "tab:red", "tab:green")):
         e_dry = float(df["e_dry"].iloc[0])
-        fit = legendre_restitution(st, e_dry)
-        ax.plot(st, fit, color=colour, lw=1.2, label=f"Legendre et al. 2006, e_dry = {e_dry:.2f}")
+        # St* / St = 1 + C_M rho_f / rho_p, the same for every impact of a curve
+        star = float((df["St_star"] / df["St"]).median())
+        fit = legendre_restitution(star * st, e_dry)
+        ax.plot(st, fit, color=colour, lw=1.2,
+                label=f"Legendre et al. 2006 at St* = {star:.2f} St, e_dry = {e_dry:.2f}")
         ax.fill_between(st, fit - 0.1, fit + 0.1, color=colour, alpha=0.12, lw=0)
-        theory = rough_sphere_restitution(st, e_dry, roughness_over_a=float(df["roughness_over_a"].iloc[0]),
-                                          measured_at=float(df["measured_at"].iloc[0]))
-        ax.plot(st, theory, color=colour, lw=1.0, ls="--",
+        geometry = {"roughness_over_a": float(df["roughness_over_a"].iloc[0]),
+                    "measured_at": float(df["measured_at"].iloc[0])}
+        ax.plot(st, rough_sphere_restitution(st, e_dry, **geometry), color=colour, lw=1.0, ls="--",
                 label=f"rigid rough sphere, creeping flow (theory), e_dry = {e_dry:.2f}")
+        ax.plot(st, rough_sphere_restitution(star * st, e_dry, **geometry), color=colour, lw=0.8, ls=":",
+                label="the same with the added mass (not in the model)")
         shown = df[df["St"] > 0.5]
         ax.plot(shown["St"], shown["e"], "o", color=colour, ms=5, label=f"toolkit, {label}")
     ax.set_xscale("log")
@@ -346,7 +357,7 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
     ax.set_ylabel("effective restitution e")
     ax.set_title("Immersed normal impacts on the reducing wall (DEM, wet contacts)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=7, loc="upper left")
     return save_figure(fig, path)
 
 

@@ -7,8 +7,10 @@ before the wet-contact model they are to check).
     lubrication_correction(h_over_a)  the gap's lubrication limit a / delta (delta = h - a, the surface gap) and
                                       the far field 1 + 9/8 a / h (Lorentz / Faxen) it must join
     impact_stokes_number(...)         St = rho_p v d / (9 mu) (Joseph et al. 2001; Gondret et al. 2002)
-    legendre_restitution(St, e_dry)   e / e_dry = exp(-35 / St), the fit of Legendre et al. (2006, Chem. Eng. Sci.
-                                      61, 3543) to immersed normal impacts
+    added_mass_stokes_number(...)     St* = (rho_p + C_M rho_f) v d / (9 mu), the particle's inertia with the
+                                      liquid's added mass (C_M = 1/2), the variable of Legendre et al.'s fit
+    legendre_restitution(St*, e_dry)  e / e_dry = exp(-35 / St*), the fit of Legendre et al. (2006, Chem. Eng. Sci.
+                                      61, 3543) to immersed normal impacts of spheres and drops
     rough_sphere_restitution(...)     the creeping-flow theory of a rigid rough sphere's immersed impact
                                       (Davis, Serayssol & Hinch 1986, their rigid limit; Barnocky & Davis 1988):
                                       e = e_dry - (1 + e_dry) Lambda / St, with Brenner's exact resistance
@@ -70,9 +72,22 @@ def impact_stokes_number(rho_p: float, v: float | np.ndarray, d: float, mu: floa
     return rho_p * np.asarray(v, dtype=float) * d / (9.0 * mu)
 
 
-def legendre_restitution(stokes: float | np.ndarray, e_dry: float) -> np.ndarray:
-    """Effective restitution of an immersed normal impact, e = e_dry exp(-35 / St) (Legendre et al. 2006)."""
-    st = np.asarray(stokes, dtype=float)
+#: the added-mass coefficient of a sphere in an unbounded liquid
+ADDED_MASS_COEFFICIENT = 0.5
+
+
+def added_mass_stokes_number(rho_p: float, rho_f: float, v: float | np.ndarray, d: float, mu: float,
+                             added_mass_coefficient: float = ADDED_MASS_COEFFICIENT) -> np.ndarray:
+    """St* = (rho_p + C_M rho_f) v d / (9 mu): the impact Stokes number with the inertia of the liquid the sphere
+    carries along (Legendre et al. 2006, the variable that collapses solid spheres and drops, C_M = 1/2). For the
+    paper's ceramsite in its 1020 kg/m3 liquids St* = 1.28 St."""
+    return impact_stokes_number(rho_p + added_mass_coefficient * rho_f, v, d, mu)
+
+
+def legendre_restitution(stokes_star: float | np.ndarray, e_dry: float) -> np.ndarray:
+    """Effective restitution of an immersed normal impact, e = e_dry exp(-35 / St*) (Legendre et al. 2006), St*
+    the Stokes number with the added mass (added_mass_stokes_number), not St."""
+    st = np.asarray(stokes_star, dtype=float)
     if np.any(st <= 0):
         raise ValueError("the Stokes number must be positive")
     return e_dry * np.exp(-35.0 / st)
@@ -103,7 +118,9 @@ def rough_sphere_restitution(stokes: float | np.ndarray, e_dry: float, *, roughn
     v Lambda / St on the way in and on the way out (Lambda = film_resistance_integral; 1/St = 9 mu / (2 rho_p a
     v)); at contact the dry restitution acts. So e = e_dry - (1 + e_dry) Lambda / St, and no rebound below
     St_c = (1 + e_dry) Lambda / e_dry (Davis, Serayssol & Hinch 1986, J. Fluid Mech. 163, their rigid limit with
-    the roughness cut-off; Barnocky & Davis 1988)."""
+    the roughness cut-off; Barnocky & Davis 1988). St is that of the inertia the sphere moves with: St for the
+    DEM's particle, which carries no added mass; St* (added_mass_stokes_number) for a sphere that carries it
+    outside the contact, the picture of Legendre et al., in which the contact itself is instantaneous."""
     st = np.asarray(stokes, dtype=float)
     if np.any(st <= 0):
         raise ValueError("the Stokes number must be positive")
