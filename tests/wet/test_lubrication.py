@@ -62,7 +62,7 @@ def test_immersed_restitution_against_legendre(restitution, tmp_path):
     the fit's own variable with the liquid's added mass (1.28 St here): no rebound below St = 5; for St >= 20
     within 0.1 wherever the rigid rough sphere's theory (the model's physics, without added mass) is; that is all
     but St 21.4 - 36, the window below and just above the theory's threshold St_c = 29, where the fit is 0.10 -
-    0.16 and the model rebounds less (docs/wet-contacts.md): there the DEM is within 0.15 of it."""
+    0.17 and the model rebounds less (docs/wet-contacts.md): there the DEM is within 0.15 of it."""
     df = restitution
     assert (df["St_star"] / df["St"]).to_numpy() == pytest.approx(1 + 0.5 * 1020.0 / 1850.0, rel=1e-9)
     low, high = df[df["St"] < 5], df[df["St"] >= 20]

@@ -201,7 +201,7 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
     """Immersed impacts at the launch Stokes numbers (viscosity varied at the given speed); with the dry
     restitution of the same set-up (no liquid: wet.model = none, no drag) as e_dry. Columns: St (at the film's
     edge), St_star (the same impact's St* with the liquid's added mass, the variable of Legendre et al.'s fit), e,
-    e_dry, legendre (the fit at St*: what a real sphere of these properties does), rough_sphere (the rigid rough
+    e_dry, legendre (the fit at St*, the experiments' variable), rough_sphere (the rigid rough
     sphere's theory at St, with the case's roughness, measured where e is), rough_sphere_added_mass (the same
     theory for a sphere that carries its added mass outside the contact: at St*), v_in, v_out, mu,
     min_gap_over_a, roughness_over_a, measured_at (radii)."""
@@ -347,7 +347,7 @@ def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
         ax.plot(st, rough_sphere_restitution(st, e_dry, **geometry), color=colour, lw=1.0, ls="--",
                 label=f"rigid rough sphere, creeping flow (theory), e_dry = {e_dry:.2f}")
         ax.plot(st, rough_sphere_restitution(star * st, e_dry, **geometry), color=colour, lw=0.8, ls=":",
-                label="the same with the added mass (not in the model)")
+                label=f"the same with the added mass (not in the model), e_dry = {e_dry:.2f}")
         shown = df[df["St"] > 0.5]
         ax.plot(shown["St"], shown["e"], "o", color=colour, ms=5, label=f"toolkit, {label}")
     ax.set_xscale("log")
