@@ -25,7 +25,28 @@ BAD = [
     ("flow.inlet_velocty=2.5", "flow.inlet_velocty", "allowed"),
     ('geometry.D1="wide"', "geometry.D1", "not a finite number"),
     ('coupling.ddt_alpha="lagged"', "coupling.ddt_alpha", "particleFlux, timeDerivative"),
+    ("coupling.added_mass=1.5", "coupling.added_mass", "allowed: [0.0, 1.0]"),
+    ("coupling.added_mass=-0.5", "coupling.added_mass", "allowed: [0.0, 1.0]"),
+    ("coupling.pressure_gradient=1", "coupling.pressure_gradient", "allowed: true, false"),
 ]
+
+
+def test_added_mass_is_refused_with_two_way_coupling(default_case: Path) -> None:
+    """twoWay would have to return the virtual-mass force to the liquid: the case stops and says what works."""
+    with pytest.raises(CaseError, match=r"coupling.added_mass = 0.5 needs coupling.mode = frozenFlow or oneWay"):
+        load_case(default_case, ["coupling.mode=twoWay", "coupling.added_mass=0.5"])
+    assert load_case(default_case, ["coupling.mode=twoWay"]).coupling.added_mass == 0.0
+    assert load_case(default_case, ["coupling.mode=oneWay", "coupling.added_mass=0.5"]).coupling.added_mass == 0.5
+
+
+@pytest.mark.parametrize("sets, models", [
+    ([], "(drag Archimedes)"),
+    (["coupling.added_mass=0.5"], "(drag Archimedes virtualMass)"),
+    (["coupling.pressure_gradient=true"], "(drag Archimedes pressureGradient)"),
+    (["coupling.pressure_gradient=true", "coupling.added_mass=0.5"], "(drag Archimedes pressureGradient virtualMass)"),
+])
+def test_the_liquid_forces_follow_the_switches(default_case: Path, sets: list[str], models: str) -> None:
+    assert load_case(default_case, sets).coupling.force_models == models
 
 
 @pytest.mark.parametrize("override,name,hint", BAD)

@@ -291,3 +291,22 @@ def test_wet_contacts_through_two_way_files_are_the_mpi_ones(serial, tmp_path):
         totals[mode] = json.loads((run / "DEM/post/wetContacts.json").read_text())
     assert totals["files"]["pair_film_steps"] == totals["mpi"]["pair_film_steps"] > 0
     assert totals["files"]["pair_film_work_J"] == pytest.approx(totals["mpi"]["pair_film_work_J"], rel=1e-9)
+
+
+def test_fluid_acceleration_forces_member_runs(serial, tmp_path):
+    """coupling.added_mass = 0.5 and coupling.pressure_gradient in the paper's frozen flow: the DEM integrates
+    rho_p + rho_f / 2, couplingFoam adds the pressure gradient -V grad p and the virtualMass force C_M rho_f V Du/Dt
+    of the accelerating contraction flow, and the particles still reach the reducing wall, on other tracks than
+    without them."""
+    run = _member(tmp_path, ["coupling.added_mass=0.5", "coupling.pressure_gradient=true"], flow_from=serial)
+    _run(run)
+    props = (run / "CFD/constant/couplingProperties").read_text()
+    assert "(drag Archimedes pressureGradient virtualMass)" in props and "coefficient     0.5;" in props
+    assert "pressureGradient virtualMass(C_M 0.5)" in (run / "CFD/log.couplingFoam").read_text()
+    atoms = (run / "DEM/particles.data").read_text().split("Atoms")[1].split("Velocities")[0].split("\n")
+    assert {float(line.split()[3]) for line in atoms if line.strip()} == {1850.0 + 0.5 * 1020.0}
+    with_am, without = _first_contacts(run), _first_contacts(serial)
+    assert len(with_am) >= 5
+    common = with_am.index.intersection(without.index)
+    assert len(common) >= 5
+    assert not np.allclose(with_am.loc[common, "t_on"], without.loc[common, "t_on"], rtol=1e-6, atol=0)

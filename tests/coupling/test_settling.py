@@ -68,3 +68,27 @@ def test_every_drag_law_settles_at_its_own_terminal_velocity(tmp_path, law):
         assert 0.9 < r["alpha"] < 1.0
     assert r["v"][-1] == pytest.approx(r["v_terminal"], rel=1e-2)
     assert np.max(np.abs(r["v"] - approach_curve(spec, r["t"], r["alpha"]))) / r["v_terminal"] < 2e-2
+
+
+def test_added_mass_settles_with_the_added_inertia(tmp_path):
+    """coupling.added_mass through couplingFoam + LIGGGHTS: the DEM carries m + C_M rho_f V (its density), the
+    virtualMass force (C_M rho_f V Du/Dt, zero in the liquid at rest) is selected and runs, and the particle
+    follows (m + C_M rho_f V) dv/dt = (rho_p - rho_f) V g - K v: within 2 % of the terminal velocity, where the
+    curve without the added mass is 5 % off; the terminal velocity is the same."""
+    from dataclasses import replace
+    spec = SettlingSpec(added_mass=0.5)
+    r = run_settling(spec, tmp_path / "run")
+    with_added_mass = approach_curve(spec, r["t"], r["alpha"])
+    without = approach_curve(replace(spec, added_mass=0.0), r["t"], r["alpha"])
+    assert np.max(np.abs(r["v"] - with_added_mass)) / r["v_terminal"] < 2e-2
+    assert np.max(np.abs(r["v"] - without)) / r["v_terminal"] > 5e-2
+    assert r["v"][-1] == pytest.approx(r["v_terminal"], rel=1e-2)
+    props = (tmp_path / "run" / "CFD" / "constant" / "couplingProperties").read_text()
+    assert "forceModels         (drag Archimedes virtualMass);" in props
+    log = (tmp_path / "run" / "CFD" / "log.couplingFoam").read_text()
+    assert "virtualMass(C_M 0.5)" in log
+
+
+def test_added_mass_is_refused_with_two_way_coupling():
+    with pytest.raises(ValueError, match="added_mass > 0 needs coupling_mode frozenFlow or oneWay"):
+        SettlingSpec(added_mass=0.5, coupling_mode="twoWay")

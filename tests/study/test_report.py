@@ -3,6 +3,7 @@ members has finished."""
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 
@@ -135,11 +136,19 @@ def test_report_against_a_baseline_study(tiny_study, tmp_path):
     r = contraction("report", "--study", STUDY, "--runs-dir", runs, "--baseline", "base")
     assert r.returncode == 0, r.stderr
     md = (runs / STUDY / "report" / "report.md").read_text()
-    sec = _section(md, "Wet contacts against the paper's dry contacts")
+    sec = _section(md, "Against the baseline study `base`")
     assert "baseline study `base`" in sec and "this study dry, baseline dry" in sec
     rows = [ln for ln in sec.splitlines() if ln.startswith("| crosslinked | 2.5 |")]
     assert len(rows) == 2 and rows[0].split("|")[4:] == rows[1].split("|")[4:]
     assert "| 2.5 | 11.96 |" in sec
     assert (runs / STUDY / "report" / "figures" / "wet_vs_dry_profiles.png").stat().st_size > 10_000
+    # members run with the added mass are labelled with it
+    for run_json in (runs / STUDY).glob("*/run.json"):
+        record = json.loads(run_json.read_text())
+        record.setdefault("coupling", {}).update(added_mass=0.5, pressure_gradient=True)
+        run_json.write_text(json.dumps(record))
+    assert contraction("report", "--study", STUDY, "--runs-dir", runs, "--baseline", "base").returncode == 0
+    sec = _section((runs / STUDY / "report" / "report.md").read_text(), "Against the baseline study `base`")
+    assert "this study dry, pressure gradient, added mass C_M 0.5, baseline dry" in sec
     bad = contraction("report", "--study", STUDY, "--runs-dir", runs, "--baseline", "nope")
     assert bad.returncode != 0 and "--baseline nope: no such study" in bad.stderr

@@ -178,6 +178,17 @@ class Coupling:
     exchange: str = "twoWayMPI"
     keep_writes: int = 2              # CFD time directories kept (purgeWrite; 0: all): the latest serves a resume,
                                       # the event tables hold the particle history
+    added_mass: float = 0.0           # C_M of the liquid's added mass (0: none, the paper's; 0.5: a sphere in an
+                                      # unbounded liquid): the DEM's inertia m + C_M rho_f V and the virtualMass force
+                                      # C_M rho_f V Du/Dt (docs/model.md); frozenFlow and oneWay only
+    pressure_gradient: bool = False   # the liquid's pressure gradient on the particle's volume, -V grad p (with
+                                      # the added mass: Maxey & Riley's fluid-acceleration forces); off: the paper's
+
+    @property
+    def force_models(self) -> str:
+        """couplingProperties' forceModels: the paper's drag and buoyancy, and the forces switched on."""
+        extra = ["pressureGradient"] * self.pressure_gradient + ["virtualMass"] * (self.added_mass > 0)
+        return "(" + " ".join(["drag", "Archimedes", *extra]) + ")"
 
 
 @dataclass(frozen=True)
@@ -202,6 +213,14 @@ class Case:
         d["geometry"]["z_step"] = self.geometry.z_step
         d["mesh"] = self.mesh.summary()
         return d
+
+    @property
+    def inertial_density(self) -> float:
+        """The density the DEM integrates the particles with: rho_p + C_M rho_f, the particle with the liquid it
+        carries along (coupling.added_mass = C_M; rho_p without it). Their weight stays rho_p V g: the DEM's
+        gravity is scaled by rho_p over this density."""
+        assert self.dem is not None
+        return self.dem.particles.rho + self.coupling.added_mass * self.fluid.rho
 
     @property
     def reynolds_upstream(self) -> float:
@@ -331,15 +350,22 @@ def _parse_run(raw: Mapping[str, Any], source: str) -> tuple[int, int, str]:
 def _parse_coupling(raw: Mapping[str, Any], source: str) -> Coupling:
     c = Section(source, "coupling", table_of(raw, "coupling", source),
                  {"mode", "drag", "void_fraction", "deposit", "averaging_width", "ddt_alpha", "exchange",
-                  "keep_writes"})
-    return Coupling(mode=c.choice("mode", Coupling.mode, COUPLING_MODES),
+                  "keep_writes", "added_mass", "pressure_gradient"})
+    mode = c.choice("mode", Coupling.mode, COUPLING_MODES)
+    added_mass = c.number("added_mass", Coupling.added_mass, lo=0.0, hi=1.0, lo_open=False)
+    if added_mass > 0 and mode == "twoWay":
+        raise CaseError(f"{source}: coupling.added_mass = {added_mass!r} needs coupling.mode = frozenFlow or oneWay: "
+                        "twoWay does not return the virtual-mass force to the liquid (allowed with twoWay: 0)")
+    return Coupling(mode=mode,
                     drag=c.choice("drag", Coupling.drag, DRAG_MODELS),
                     void_fraction=c.choice("void_fraction", Coupling.void_fraction, VOID_FRACTION_MODELS),
                     deposit=c.choice("deposit", Coupling.deposit, DEPOSIT_MODELS),
                     averaging_width=c.number("averaging_width", Coupling.averaging_width, lo=0.0, hi=1000.0),
                     ddt_alpha=c.choice("ddt_alpha", Coupling.ddt_alpha, DDT_ALPHA_FORMS),
                     exchange=c.choice("exchange", Coupling.exchange, DATA_EXCHANGES),
-                    keep_writes=c.integer("keep_writes", Coupling.keep_writes, lo=0, hi=10**9))
+                    keep_writes=c.integer("keep_writes", Coupling.keep_writes, lo=0, hi=10**9),
+                    added_mass=added_mass,
+                    pressure_gradient=c.switch("pressure_gradient", Coupling.pressure_gradient))
 
 
 def parse_case(raw: Mapping[str, Any], source: str = "case") -> Case:

@@ -64,6 +64,10 @@ def coupled_values(case: Case) -> dict[str, object]:
         "vf_deposit": case.coupling.deposit,
         "vf_bandwidth": case.coupling.averaging_width * spec.particles.d,
         "drag_model": case.coupling.drag,
+        # the paper's drag and buoyancy; the pressure gradient; the added mass's liquid part (its inertia is the
+        # DEM's density)
+        "force_models": case.coupling.force_models,
+        "added_mass": case.coupling.added_mass,
         "rho_fluid": case.fluid.rho, "g_cfd": " ".join(repr(c) for c in num.gravity),
         "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION,
         "E_p": spec.materials.E_p, "nu_p": spec.materials.nu_p, "rho_p": spec.particles.rho,

@@ -209,15 +209,17 @@ def box_bounds(geometry: Geometry) -> tuple[tuple[float, float], ...]:
     return ((-R, R), (-R, R), (-m, geometry.length + m))
 
 
-def particle_data_text(particles: list[Particle], spec: DemSpec, geometry: Geometry, note: str) -> str:
+def particle_data_text(particles: list[Particle], spec: DemSpec, geometry: Geometry, note: str,
+                       density: float | None = None) -> str:
     """LIGGGHTS data file (atom_style granular): box, types, Atoms (id type diameter density x y z),
-    Velocities (id vx vy vz wx wy wz)."""
+    Velocities (id vx vy vz wx wy wz). density: the DEM's (Case.inertial_density; the particles' by default)."""
+    rho = spec.particles.rho if density is None else density
     (xl, xh), (yl, yh), (zl, zh) = box_bounds(geometry)
     lines = [f"LIGGGHTS data file: {note}", "", f"{len(particles)} atoms", f"{N_TYPES} atom types", "",
              f"{xl!r} {xh!r} xlo xhi", f"{yl!r} {yh!r} ylo yhi", f"{zl!r} {zh!r} zlo zhi"]
     if particles:   # (an empty release uses box.in: LIGGGHTS misreads a data file without atoms)
         lines += ["", "Atoms", ""]
-        lines += [f"{p.id} {LAYER_TYPES[p.layer]} {spec.particles.d!r} {spec.particles.rho!r} "
+        lines += [f"{p.id} {LAYER_TYPES[p.layer]} {spec.particles.d!r} {rho!r} "
                   f"{p.x[0]!r} {p.x[1]!r} {p.x[2]!r}" for p in particles]
         lines += ["", "Velocities", ""]
         lines += [f"{p.id} {p.v[0]!r} {p.v[1]!r} {p.v[2]!r} {p.w[0]!r} {p.w[1]!r} {p.w[2]!r}" for p in particles]
@@ -245,6 +247,10 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
     e_pp, e_pw = m.e_pp, m.e_pw
     g_mag = math.sqrt(sum(c * c for c in num.gravity))
     g_dir = tuple(c / g_mag for c in num.gravity) if g_mag > 0 else (0.0, 0.0, -1.0)
+    # with the added mass the DEM's mass is rho_i V (Case.inertial_density), the weight still rho_p V g, the feed
+    # still the concentration's number of particles
+    rho_i = case.inertial_density
+    weight_share = spec.particles.rho / rho_i
     U = case.flow.inlet_velocity
     area = math.pi * g.D1**2 / 4
     feed_speed = rel.speed if rel.speed > 0 else U
@@ -256,16 +262,16 @@ def template_values(case: Case, spec: DemSpec, n_particles: int) -> dict[str, ob
         "neigh_binsize": f" binsize {num.bin_size!r}" if num.bin_size > 0 else "",
         "box_include": "data.in" if n_particles > 0 else "box.in", "restart_file": "none",
         **{f"{axis}{side}": bounds[k][j] for k, axis in enumerate("xyz") for j, side in enumerate(("lo", "hi"))},
-        "d": spec.particles.d, "r": spec.particles.radius, "rho_p": spec.particles.rho,
+        "d": spec.particles.d, "r": spec.particles.radius, "rho_p": rho_i,
         "E_types": _per_type(m.E_p, m.E_w), "nu_types": _per_type(m.nu_p, m.nu_w), "wall_type": WALL_TYPE,
         "n_types": N_TYPES,
         "e_matrix": _matrix(e_pp, e_pw), "mu_matrix": _matrix(m.mu_pp, m.mu_pw),
         "mur_matrix": _matrix(m.mur_pp, m.mur_pw),
-        "dt": num.dt, "g": g_mag, "g_vector": " ".join(repr(c) for c in g_dir),
+        "dt": num.dt, "g": g_mag * weight_share, "g_vector": " ".join(repr(c) for c in g_dir),
         "check_every": num.write_every, "dt_warn_fraction": MAX_RAYLEIGH_FRACTION,
         "release_include": "feed.in" if rel.mode == "feed" else "layers.in",
         "feed_type": LAYER_TYPES["F"], "layer_of_type": layer_of_type(rel.mode == "feed"), "feed_concentration": rel.concentration,
-        "feed_massrate": rel.concentration * U * area, "feed_radius": g.D1 / 2 - spec.particles.d,
+        "feed_massrate": rel.concentration * U * area / weight_share, "feed_radius": g.D1 / 2 - spec.particles.d,
         "feed_zlo": z_feed, "feed_zhi": z_feed + rel.feed_length, "feed_velocity": feed_speed,
         "feed_every": max(1, int(0.5 * rel.feed_length / (feed_speed * num.dt))),
         "seed_template": _prime_at_least(10007 + 3 * seed), "seed_dist": _prime_at_least(20011 + 3 * seed),
@@ -361,7 +367,8 @@ def render_dem(case: Case, run_dir: Path, particles: list[Particle] | None = Non
     data = dem_dir / "particles.data"
     with atomic_path(data) as tmp:
         tmp.write_text(particle_data_text(particles, spec, case.geometry,
-                                          f"{member_name(case)}, {len(particles)} particles"))
+                                          f"{member_name(case)}, {len(particles)} particles",
+                                          case.inertial_density))
     (dem_dir / "post" / "vtk").mkdir(parents=True, exist_ok=True)
 
     fields: dict[str, object] = {"case": case.name, "source": case.source, **case.to_dict(),

@@ -113,28 +113,39 @@ def _pct(v: float) -> str:
 
 
 def model_label(settings: Mapping[str, Any]) -> str:
-    """'dry' for the paper's contacts (no wet settings recorded, or model none), else the model's name."""
+    """'dry' for the paper's contacts (no wet settings recorded, or model none), else the model's name; with
+    ', pressure gradient' and ', added mass C_M x' when the members ran with those liquid forces."""
     model = str(settings.get("model") or "none")
-    return "dry" if model == "none" else f"wet ({model})"
+    label = "dry" if model == "none" else f"wet ({model})"
+    added = settings.get("added_mass") or 0.0
+    return (label + (", pressure gradient" if settings.get("pressure_gradient") is True else "")
+            + (f", added mass C_M {added:g}" if isinstance(added, (int, float)) and added > 0 else ""))
 
 
 def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry_diff: Mapping[float, float],
                        wet_diff: Mapping[float, float], baseline: str, wet_settings: Mapping[str, Any],
                        baseline_settings: Mapping[str, Any], figure: str | None) -> list[str]:
-    """The report's section: this study (the wet model) against the baseline study (the dry contacts). The rows
-    are labelled with the model each study's members recorded, so a mix-up shows."""
+    """The report's section: this study (the wet model, or another variant such as the added mass) against the
+    baseline study (the paper's dry contacts). The rows are labelled with the model each study's members
+    recorded, so a mix-up shows."""
     s = wet_settings
     this, base = model_label(wet_settings), model_label(baseline_settings)
-    lines = ["## Wet contacts against the paper's dry contacts", "",
-             f"This study's members use the wet-contact model (`wet.model = {s.get('model', '?')}`: the liquid film "
-             f"between particle and wall and between particles, roughness {_f(s.get('roughness', math.nan))} m, "
-             f"outer cut-off {_f(s.get('outer_cutoff', math.nan))} radii, film viscosity "
-             + (", ".join(f"{k} {v}" for k, v in sorted((s.get("viscosity_by_fluid") or {}).items())) or "n/a")
-             + f"; docs/wet-contacts.md). The baseline study `{baseline}` runs "
-             "the same members (velocities, fluids, seeds, mesh, release) with the paper's dry contacts "
-             "(restitution e_pw at every wall contact). A wall contact is an overlap with the wall; under the wet "
-             "model a particle the film stops before it touches makes none. Models recorded by the members: this "
-             f"study {this}, baseline {base}.", ""]
+    same = ("The baseline study `{b}` runs the same members (velocities, fluids, seeds, mesh, release) with its own "
+            "model. Models recorded by the members: this study {t}, baseline {c}.")
+    if str(s.get("model") or "none") == "none":
+        lines = [f"## Against the baseline study `{baseline}`", "", same.format(b=baseline, t=this, c=base), ""]
+    else:
+        lines = ["## Wet contacts against the paper's dry contacts", "",
+                 f"This study's members use the wet-contact model (`wet.model = {s.get('model', '?')}`: the liquid "
+                 "film between particle and wall and between particles, roughness "
+                 f"{_f(s.get('roughness', math.nan))} m, "
+                 f"outer cut-off {_f(s.get('outer_cutoff', math.nan))} radii, film viscosity "
+                 + (", ".join(f"{k} {v}" for k, v in sorted((s.get("viscosity_by_fluid") or {}).items())) or "n/a")
+                 + f"; docs/wet-contacts.md). The baseline study `{baseline}` runs "
+                 "the same members (velocities, fluids, seeds, mesh, release) with the paper's dry contacts "
+                 "(restitution e_pw at every wall contact). A wall contact is an overlap with the wall; under the wet "
+                 "model a particle the film stops before it touches makes none. Models recorded by the members: this "
+                 f"study {this}, baseline {base}.", ""]
     by = {(g.fluid, g.velocity): g for g in dry}
     rows = []
     for w in wet:
@@ -162,7 +173,8 @@ def comparison_section(dry: Sequence[GroupStats], wet: Sequence[GroupStats], dry
     lines += md_table(["u (m/s)", "experiment (um)", f"baseline, {base} (um)", f"this study, {this} (um)",
                      "baseline ratio to 2.5 m/s", "this study's ratio to 2.5 m/s", "experiment ratio"], diff_rows)
     if figure:
-        lines += ["", f"![Normal impact velocity and angle along the reducing wall, dry and wet]({figure})", "",
+        lines += ["", f"![Normal impact velocity and angle along the reducing wall, this study and the baseline]"
+                      f"({figure})", "",
                   "Normal impact velocity and impact angle of the reducing-wall impacts per 0.25 mm bin along the "
                   "wall (L from the inner edge), mean over the runs: the baseline dashed, this study solid."]
     return lines + [""]
@@ -205,11 +217,18 @@ def profile_figure(dry_dirs: Sequence[Path], wet_dirs: Sequence[Path], path: Pat
 
 def wet_settings_of(run_dirs: Sequence[Path]) -> dict[str, Any]:
     """The wet-contact settings the members recorded in run.json (the first member's), with the film viscosity
-    of each fluid (``viscosity_by_fluid``: Pa s, or the power law's K, n)."""
+    of each fluid (``viscosity_by_fluid``: Pa s, or the power law's K, n), and the coupling's liquid forces beyond
+    the paper's (``added_mass``, ``pressure_gradient``)."""
     out: dict[str, Any] = {}
     by_fluid: dict[str, str] = {}
+    added_mass, pressure_gradient = 0.0, False
     for d in run_dirs:
         run = read_json_dict(d / "run.json")
+        coupling = run.get("coupling")
+        if isinstance(coupling, Mapping) and isinstance(coupling.get("added_mass"), (int, float)):
+            added_mass = added_mass or float(coupling["added_mass"])
+        if isinstance(coupling, Mapping) and coupling.get("pressure_gradient") is True:
+            pressure_gradient = True
         wet = run.get("wet")
         if not isinstance(wet, Mapping):
             continue
@@ -221,4 +240,8 @@ def wet_settings_of(run_dirs: Sequence[Path]) -> dict[str, Any]:
                            if isinstance(law, Mapping) else "n/a")
     if out:
         out["viscosity_by_fluid"] = by_fluid
+    if added_mass:
+        out["added_mass"] = added_mass
+    if pressure_gradient:
+        out["pressure_gradient"] = True
     return out

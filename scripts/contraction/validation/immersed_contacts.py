@@ -98,6 +98,42 @@ def approach(run_dir: Path, *, mu: float = 0.375, accel: float = 100.0, start_ga
     return Approach(film / a, speed[keep], approach_velocity(force, mu, a, a + film), force, mu)
 
 
+# --------------------------------------------------------------------------------------- added mass
+@dataclass(frozen=True)
+class StartFromRest:
+    t: np.ndarray               # time (s)
+    speed: np.ndarray           # speed along the push (m/s)
+    theory: np.ndarray          # v = F / (6 pi mu a) (1 - exp(-t / tau)), tau = the DEM's mass / (6 pi mu a)
+    without_added_mass: np.ndarray   # the same with tau = m / (6 pi mu a)
+    terminal: float             # F / (6 pi mu a)
+    tau: float                  # the DEM's mass / (6 pi mu a)
+
+
+def start_from_rest(run_dir: Path, *, mu: float = 0.026, accel: float = 100.0, start_gap: float = 11.0,
+                    dt: float = 2e-6, extra: Sequence[str] = ()) -> StartFromRest:
+    """A sphere starting from rest start_gap radii below the reducing wall, pushed towards it by its weight
+    m accel (gravity along +z) through the liquid at rest, against Stokes' drag: away from the wall (gaps > 2
+    outer_cutoff radii, no film) v = F / (6 pi mu a) (1 - exp(-t / tau)) with tau the DEM's mass (with the added
+    mass, coupling.added_mass, rho_i V; without it m) over 6 pi mu a. Run for three response times."""
+    case = wet_case(f"fluid.mu={mu!r}", f"dem.dt={dt!r}", f"dem.gravity=[0.0, 0.0, {accel!r}]", *extra)
+    assert case.dem is not None
+    p, wet = case.dem.particles, case.dem.wet
+    a = p.radius
+    (x0, y0, _), = [q.x for q in single_impact(case.geometry, p, 90.0, 1.0, gap=start_gap * a)]
+    z0 = case.geometry.z_step - a - start_gap * a
+    gamma = 6 * math.pi * mu * a
+    tau = p.mass * case.inertial_density / p.rho / gamma
+    steps = int(3 * tau / dt)
+    render_dem(case, run_dir, [Particle(1, "I", (x0, y0, z0), (0.0, 0.0, 0.0))])
+    run_driver(run_dir / "DEM", steps, 1, steps)
+    tr = _track(run_dir)
+    far = wall_gap(case, tr["z"].to_numpy()) > 2.2 * wet.outer_cutoff * a
+    t = tr["step"].to_numpy()[far] * dt
+    terminal = p.mass * accel / gamma
+    return StartFromRest(t, tr["vz"].to_numpy()[far], terminal * (1 - np.exp(-t / tau)),
+                         terminal * (1 - np.exp(-t * gamma / p.mass)), terminal, tau)
+
+
 # --------------------------------------------------------------------------------------- impacts
 @dataclass(frozen=True)
 class ImmersedImpact:
@@ -163,7 +199,7 @@ def immersed_impact(run_dir: Path, *, mu: float, speed: float = 1.0, e_pw: float
     particles = single_impact(case.geometry, p, 90.0, speed, gap=1.1 * edge * a)
     # out and back through the film, with the Stokes drag on the way: 3 x the ballistic time, at most 2 x the
     # time the drag alone takes to stop it
-    tau = p.mass / (6 * math.pi * mu * a)
+    tau = p.mass * case.inertial_density / p.rho / (6 * math.pi * mu * a)     # with the added mass, if any
     t_end = min(3 * 2 * 1.1 * edge * a / speed + 2e-4, 2.0 * 3 * tau + 2 * 1.1 * edge * a / speed)
     steps = max(1000, int(t_end / dt))
     # without the drag, or with a body force, nothing bounds the travel: only crossing the edge decides
@@ -200,15 +236,18 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
                       speed: float = 1.0, extra: Sequence[str] = ()) -> pd.DataFrame:
     """Immersed impacts at the launch Stokes numbers (viscosity varied at the given speed); with the dry
     restitution of the same set-up (no liquid: wet.model = none, no drag) as e_dry. Columns: St (at the film's
-    edge), St_star (the same impact's St* with the liquid's added mass, the variable of Legendre et al.'s fit), e,
-    e_dry, legendre (the fit at St*, the experiments' variable), rough_sphere (the rigid rough
-    sphere's theory at St, with the case's roughness, measured where e is), rough_sphere_added_mass (the same
-    theory for a sphere that carries its added mass outside the contact: at St*), v_in, v_out, mu,
-    min_gap_over_a, roughness_over_a, measured_at (radii)."""
+    edge), St_star (the same impact's St* with the liquid's added mass, the variable of Legendre et al.'s fit),
+    added_mass (the run's coupling.added_mass, C_M), St_dem (the Stokes number of the DEM's inertia: St, with
+    the added mass St (rho_p + C_M rho_f) / rho_p), e, e_dry, legendre (the fit at St*, the experiments'
+    variable), rough_sphere (the rigid rough sphere's theory at St_dem, with the case's roughness, measured where
+    e is),
+    rough_sphere_added_mass (the same theory for a sphere carrying the added mass of a sphere, C_M = 1/2: at
+    St*), v_in, v_out, mu, min_gap_over_a, roughness_over_a, measured_at (radii)."""
     probe = wet_case(*extra)
     assert probe.dem is not None
     p, wet, rho_f = probe.dem.particles, probe.dem.wet, probe.fluid.rho
-    dry = dry_restitution(work_dir / "dry", e_pw=e_pw, speed=speed)
+    inertia = probe.inertial_density / p.rho
+    dry = dry_restitution(work_dir / "dry", e_pw=e_pw, speed=speed, extra=extra)
     rows = []
     for st in stokes:
         mu = viscosity_for_stokes(st, rho_p=p.rho, d=p.d, speed=speed)
@@ -216,17 +255,20 @@ def restitution_curve(work_dir: Path, stokes: Sequence[float], *, e_pw: float | 
         st_in = max(r.stokes, 1e-9)
         st_star = float(added_mass_stokes_number(p.rho, rho_f, max(r.v_in, 1e-30), p.d, mu))
         theory = {"roughness_over_a": wet.roughness / p.radius, "measured_at": wet.outer_cutoff}
-        rows.append({"St_launch": st, "St": r.stokes, "St_star": st_star, "e": r.restitution, "e_dry": dry,
+        rows.append({"St_launch": st, "St": r.stokes, "St_star": st_star, "added_mass": probe.coupling.added_mass,
+                     "St_dem": r.stokes * inertia, "e": r.restitution, "e_dry": dry,
                      "legendre": float(legendre_restitution(max(st_star, 1e-9), dry)),
-                     "rough_sphere": float(rough_sphere_restitution(st_in, dry, **theory)),
+                     "rough_sphere": float(rough_sphere_restitution(max(st_in * inertia, 1e-9), dry, **theory)),
                      "rough_sphere_added_mass": float(rough_sphere_restitution(max(st_star, 1e-9), dry, **theory)),
                      "v_in": r.v_in, "v_out": r.v_out, "mu": r.mu, "min_gap_over_a": r.min_gap_over_a, **theory})
     return pd.DataFrame(rows)
 
 
-def dry_restitution(run_dir: Path, *, e_pw: float | None = None, speed: float = 1.0, dt: float = 2.5e-7) -> float:
-    """The same normal impact without liquid (wet.model = none, no drag): the dry model's own restitution."""
-    sets = ["wet.model='none'", "wet.stokes_drag=false", f"dem.dt={dt!r}"]
+def dry_restitution(run_dir: Path, *, e_pw: float | None = None, speed: float = 1.0, dt: float = 2.5e-7,
+                    extra: Sequence[str] = ()) -> float:
+    """The same normal impact without liquid (wet.model = none, no drag): the dry model's own restitution (with
+    the extra settings of the wet runs, e.g. the added mass's DEM density, whose contact keeps e_pw)."""
+    sets = [*extra, "wet.model='none'", "wet.stokes_drag=false", f"dem.dt={dt!r}"]
     if e_pw is not None:
         sets.append(f"materials.e_pw={e_pw!r}")
     case = wet_case(*sets)
@@ -325,29 +367,31 @@ FIGURE_STOKES = (1.0, 2.0, 5.0, 10.0, 15.0, 17.0, 20.0, 22.0, 25.0, 28.0, 30.0, 
 
 
 def restitution_figure(curves: dict[str, pd.DataFrame], path: Path) -> Path:
-    """e against St for each curve (label -> restitution_curve table), with the Legendre et al. fit at each
-    curve's e_dry and its +-0.1 band (evaluated at the same impact's St*, with the added mass), the rigid rough
-    sphere's theory (the DEM's physics), and that theory with the added mass; written to path (PNG)."""
+    """e against St for each curve (label -> restitution_curve table): the measured points and the rigid rough
+    sphere's theory at the DEM's inertia (dashed), and per dry restitution the Legendre et al. fit with its +-0.1
+    band, evaluated at the same impact's St* (with the added mass); written to path (PNG)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=150)
     st = np.geomspace(1.0, 2000.0, 300)
-    for (label, df), colour in zip(curves.items(), ("tab:blue", "tab:red", "tab:green")):
+    fits: set[float] = set()
+    for (label, df), colour in zip(curves.items(), ("tab:blue", "tab:red", "tab:green", "tab:purple")):
         e_dry = float(df["e_dry"].iloc[0])
-        # St* / St = 1 + C_M rho_f / rho_p, the same for every impact of a curve
+        # St* / St = 1 + rho_f / (2 rho_p) and the DEM's inertia over rho_p V, the same for every impact of a curve
         star = float((df["St_star"] / df["St"]).median())
-        fit = legendre_restitution(star * st, e_dry)
-        ax.plot(st, fit, color=colour, lw=1.2,
-                label=f"Legendre et al. 2006 at St* = {star:.2f} St, e_dry = {e_dry:.2f}")
-        ax.fill_between(st, fit - 0.1, fit + 0.1, color=colour, alpha=0.12, lw=0)
+        inertia = float((df["St_dem"] / df["St"]).median())
+        if round(e_dry, 2) not in fits:
+            fits.add(round(e_dry, 2))
+            fit = legendre_restitution(star * st, e_dry)
+            ax.plot(st, fit, color=colour, lw=1.2,
+                    label=f"Legendre et al. 2006 at St* = {star:.2f} St, e_dry = {e_dry:.2f}")
+            ax.fill_between(st, fit - 0.1, fit + 0.1, color=colour, alpha=0.12, lw=0)
         geometry = {"roughness_over_a": float(df["roughness_over_a"].iloc[0]),
                     "measured_at": float(df["measured_at"].iloc[0])}
-        ax.plot(st, rough_sphere_restitution(st, e_dry, **geometry), color=colour, lw=1.0, ls="--",
-                label=f"rigid rough sphere, creeping flow (theory), e_dry = {e_dry:.2f}")
-        ax.plot(st, rough_sphere_restitution(star * st, e_dry, **geometry), color=colour, lw=0.8, ls=":",
-                label=f"the same with the added mass (not in the model), e_dry = {e_dry:.2f}")
+        ax.plot(st, rough_sphere_restitution(inertia * st, e_dry, **geometry), color=colour, lw=1.0, ls="--",
+                label=f"rigid rough sphere (theory), {label}")
         shown = df[df["St"] > 0.5]
         ax.plot(shown["St"], shown["e"], "o", color=colour, ms=5, label=f"toolkit, {label}")
     ax.set_xscale("log")
@@ -392,10 +436,11 @@ def write_validation(out: Path) -> dict[str, Any]:
     approach_figure(ap, out / "approach.png")
     curves = {"e_pw = 0.36 (the paper's wall)": restitution_curve(work / "e0.36", FIGURE_STOKES),
               "e_pw = 0.97 (the experiments' glass, steel)": restitution_curve(work / "e0.97", FIGURE_STOKES,
-                                                                               e_pw=0.97)}
-    for label, df in curves.items():
-        df.assign(curve=label).to_csv(out / f"restitution_e{df['e_dry'].iloc[0]:.2f}.csv", index=False,
-                                      float_format="%.6g")
+                                                                               e_pw=0.97),
+              "e_pw = 0.36, added mass C_M = 0.5": restitution_curve(work / "e0.36-added-mass", FIGURE_STOKES,
+                                                                     extra=("coupling.added_mass=0.5",))}
+    for (label, df), name in zip(curves.items(), ("e0.36", "e0.97", "e0.36-added-mass")):
+        df.assign(curve=label).to_csv(out / f"restitution_{name}.csv", index=False, float_format="%.6g")
     restitution_figure(curves, out / "restitution.png")
     pair = pair_squeeze(work / "pair")
     in_band = ((ap.gap_over_a >= 0.05) & (ap.gap_over_a <= 2.0))

@@ -69,7 +69,7 @@ def template_values(s: PackedBedSpec) -> dict[str, object]:
         "nu": s.mu / s.rho_f, "coupling_mode": "twoWay", "void_fraction_model": s.void_fraction,
         "vf_deposit": "divided", "vf_bandwidth": 3 * s.d,
         "ddt_alpha": "particleFlux",
-        "alpha_min": 0.2, "drag_model": s.drag, "interpolation": "false", "force_models": "(drag)",
+        "alpha_min": 0.2, "drag_model": s.drag, "interpolation": "false", "force_models": "(drag)", "added_mass": 0.0,
         "rho_fluid": s.rho_f, "gz": -9.81,
         "youngs_modulus": s.youngs_modulus, "poisson_ratio": 0.25, "rho_particle": s.rho_p, "d_min": s.d,
         "skin": 0.2 * s.d, "restitution": 0.9, "friction": 0.1, "dem_dt": s.dem_dt,

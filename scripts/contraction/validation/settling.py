@@ -1,8 +1,9 @@
 """Validation: one particle settling from rest in a quiescent liquid column, through couplingFoam + LIGGGHTS.
 
 Reference: the particle's equation of motion with the same drag law, buoyancy and gravity,
-    m dv/dt = (rho_p - rho_f) V g - K(|v|) v ,
-solved with scipy (approach curve) and for dv/dt = 0 (terminal velocity).
+    (m + C_M rho_f V) dv/dt = (rho_p - rho_f) V g - K(|v|) v ,
+solved with scipy (approach curve) and for dv/dt = 0 (terminal velocity); C_M the added-mass coefficient
+(coupling.added_mass; 0 the paper's model), whose inertia the DEM carries in its density.
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ class SettlingSpec:
     cells: tuple[int, int, int] = (4, 4, 8)
     release_height: float = 0.015
     np: int = 1
+    added_mass: float = 0.0              # C_M (coupling.added_mass)
 
     def __post_init__(self) -> None:
         if self.drag not in DRAG_LAWS:
@@ -56,6 +58,10 @@ class SettlingSpec:
         if self.ddt_alpha not in DDT_ALPHA_FORMS:
             raise ValueError(f"settling: ddt_alpha = {self.ddt_alpha!r} is not known; "
                              f"allowed: {', '.join(DDT_ALPHA_FORMS)}")
+        if not 0 <= self.added_mass <= 1:
+            raise ValueError(f"settling: added_mass = {self.added_mass} is out of range; allowed: [0, 1]")
+        if self.added_mass > 0 and self.coupling_mode == "twoWay":
+            raise ValueError("settling: added_mass > 0 needs coupling_mode frozenFlow or oneWay")
         for name in ("d", "rho_p", "rho_f", "mu", "dem_dt", "end_time"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"settling: {name} = {getattr(self, name)} must be > 0")
@@ -63,6 +69,11 @@ class SettlingSpec:
     @property
     def volume(self) -> float:
         return math.pi * self.d**3 / 6
+
+    @property
+    def inertial_density(self) -> float:
+        """rho_p + C_M rho_f: the DEM's density (Case.inertial_density)."""
+        return self.rho_p + self.added_mass * self.rho_f
 
     @property
     def cfd_dt(self) -> float:
@@ -83,7 +94,7 @@ def terminal_velocity(s: SettlingSpec, alpha: float = 1.0) -> float:
 
 def approach_curve(s: SettlingSpec, t: np.ndarray, alpha: float = 1.0) -> np.ndarray:
     """Settling speed against time from rest (positive downwards)."""
-    m = s.rho_p * s.volume
+    m = s.inertial_density * s.volume
     w = net_weight(s)
 
     def rhs(_t: float, y: np.ndarray) -> list[float]:
@@ -108,12 +119,15 @@ def template_values(s: SettlingSpec) -> dict[str, object]:
         "coupling_mode": s.coupling_mode, "void_fraction_model": s.void_fraction, "alpha_min": 0.2,
         "vf_deposit": s.deposit, "vf_bandwidth": s.averaging_width * s.d,
         "ddt_alpha": s.ddt_alpha,
-        "drag_model": s.drag, "interpolation": "true", "force_models": "(drag Archimedes)",
+        "drag_model": s.drag, "interpolation": "true",
+        "force_models": "(drag Archimedes virtualMass)" if s.added_mass > 0 else "(drag Archimedes)",
+        "added_mass": s.added_mass, "dem_density": s.inertial_density,
         "rho_fluid": s.rho_f, "gz": -s.g,
         "youngs_modulus": s.youngs_modulus, "poisson_ratio": s.poisson_ratio, "rho_particle": s.rho_p,
         "d_min": s.d,
         # DEM
-        "skin": s.d, "restitution": 0.9, "friction": 0.1, "dem_dt": s.dem_dt, "g": s.g,
+        "skin": s.d, "restitution": 0.9, "friction": 0.1, "dem_dt": s.dem_dt,
+        "g": s.g * s.rho_p / s.inertial_density,      # the weight rho_p V g on the DEM's mass
         "x0": 0.0, "y0": 0.0, "z0": s.release_height, "d": s.d,
         "trajectory_every": 1, "trajectory_file": "../DEM/post/trajectory.txt",
     }

@@ -262,9 +262,15 @@ void Foam::cfdemCloud::computeForces
         UInterp_.reset(new interpolationCellPoint<vector>(U));
     }
     const interpolationCellPoint<vector>& UInterp = UInterp_();
-    for (forceModel& model : forces_)
+    // the force models' fields (grad p, Du/Dt): once in frozenFlow too (on the
+    // coarse mesh a grad of U every coupling step would cost more than the DEM)
+    if (!forcesCorrected_ || solveLiquid())
     {
-        model.correct(U, p);
+        for (forceModel& model : forces_)
+        {
+            model.correct(U, p);
+        }
+        forcesCorrected_ = true;
     }
 
     vector drag(Zero);

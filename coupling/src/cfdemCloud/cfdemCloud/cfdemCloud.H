@@ -142,6 +142,9 @@ private:
         vectorField VUcell_;
         //- u_f interpolation: kept while the liquid does not change (frozenFlow)
         autoPtr<interpolationCellPoint<vector>> UInterp_;
+        //- Whether the force models hold the fields of the current liquid
+        //  (in frozenFlow once for the run: the liquid does not change)
+        bool forcesCorrected_ = false;
 
         // Diagnostics
         autoPtr<couplingDiagnostics> diagnostics_;

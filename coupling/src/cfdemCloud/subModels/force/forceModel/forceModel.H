@@ -9,7 +9,7 @@ Description
     sums the list named in constant/couplingProperties, in its order, as
     CFDEMcoupling's forceModels:
     \verbatim
-        forceModels (drag Archimedes);   // drag | Archimedes | pressureGradient
+        forceModels (drag Archimedes);   // drag | Archimedes | pressureGradient | virtualMass
     \endverbatim
     A model adds to the particle's implicit coefficient K [kg/s] (the force
     K (u_f - v_p), applied implicitly by the DEM every DEM step and returned
@@ -19,6 +19,8 @@ Description
         drag              the drag law (dragModel: DallaValle, ...)       K
         Archimedes        buoyancy -rho_f V_p g                            f
         pressureGradient  -V_p grad(p) with p kinematic: -rho_f V_p grad p f
+        virtualMass       the added mass's liquid part C_M rho_f V_p Du/Dt f
+                          (its inertia part is the DEM's density)
 
 SourceFiles
     forceModel.C

@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+    CFD-DEM erosion toolkit -- coupling library
+
+Class
+    Foam::forceModels::virtualMass
+
+Description
+    The liquid's added mass on an accelerating particle, split in its two
+    parts (Maxey & Riley 1983; Auton, Hunt & Prud'homme 1988):
+
+        (m + C_M rho_f V) dv/dt = F + C_M rho_f V Du/Dt
+
+    - the inertia C_M rho_f V of the liquid the particle carries along is
+      the DEM's: the case renderer gives LIGGGHTS the density
+      rho_p + C_M rho_f (and scales its gravity by rho_p over it, so the
+      weight stays rho_p V g), which every DEM force then accelerates;
+    - this model adds the other part, the liquid's own acceleration at the
+      particle's cell, explicit over the coupling interval:
+          f = C_M rho_f V_p Du/Dt,   Du/Dt = ddt(U) + (U . grad) U.
+
+    C_M is virtualMassCoeffs.coefficient (0.5: a sphere in an unbounded
+    liquid); the case's coupling.added_mass sets it and the DEM's density
+    together. The force is not returned to the liquid: the case refuses it
+    with twoWay coupling.
+
+SourceFiles
+    virtualMass.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef forceModels_virtualMass_H
+#define forceModels_virtualMass_H
+
+#include "forceModel.H"
+
+namespace Foam
+{
+namespace forceModels
+{
+
+class virtualMass
+:
+    public forceModel
+{
+        //- C_M
+        const scalar coefficient_;
+
+        //- The liquid's acceleration Du/Dt [m/s2]
+        tmp<volVectorField> DUDt_;
+
+public:
+
+    TypeName("virtualMass");
+
+    virtualMass(const dictionary& dict, const fvMesh& mesh);
+
+    void correct(const volVectorField& U, const volScalarField& p) override
+    {
+        DUDt_ = fvc::ddt(U) + (U & fvc::grad(U));
+    }
+
+    void add(const particleState& s, scalar& K, vector& f) const override
+    {
+        f += coefficient_*rhoF_*s.Vp*DUDt_()[s.cell];
+    }
+
+    word description() const override
+    {
+        return type() + "(C_M " + name(coefficient_) + ")";
+    }
+};
+
+} // End namespace forceModels
+} // End namespace Foam
+
+#endif
