@@ -90,3 +90,32 @@ def test_loss_rates_from_the_first_bounce_and_slides_left_out(tmp_path):
     contacts = json.loads((run / "analysis" / "summary.json").read_text())["contacts"]
     assert (contacts["bounce"], contacts["slide"], contacts["landing"]) == (2, 1, 0)
     assert "landings" in contacts["excluded"]["erosion, crater depth, interference"]
+
+
+def test_added_mass_runs_remove_the_liquid_impulse_through_the_dem_mass(tmp_path):
+    """With the liquid's added mass (run.json particles.dem_rho = rho_p + rho_f / 2) the DEM turned the liquid's
+    impulse into velocity through its own, larger mass, and its Hertz contacts last (dem_rho / rho)^(2/5) longer:
+    the analysis uses both, so the bounces above, recorded by an added-mass run, give the same loss rates (their
+    contacts, just inside the bounce limit of the DEM's Hertz time, would be slides by the particle's)."""
+    dem_rho = RHO + 0.5 * 1020.0
+    dem_mass = dem_rho * np.pi * D**3 / 6
+    scales = contact_scales(D, dem_rho, 5.7e7, 0.25, 2.06e11, 0.3, 0.375)
+    t_h = scales.hertz_time(np.array([1.0]))[0]
+    assert t_h / SCALES.hertz_time(np.array([1.0]))[0] == pytest.approx((dem_rho / RHO) ** 0.4)
+    rows = []
+    near = 0.99 * BOUNCE_HERTZ_FACTOR * t_h
+    assert near > BOUNCE_HERTZ_FACTOR * SCALES.hertz_time(np.array([1.0]))[0]
+    for k, (dur, vz_b, jz_b) in enumerate(((near, -0.36, 0.0), (near, -0.46, -0.1 * dem_mass),
+                                           (20 * t_h, -0.02, 0.0))):
+        rows.append(dict(id=k + 1, layer="F", t_on=0.01 * (k + 1), t_off=0.01 * (k + 1) + dur,
+                         x=0.0131 + 1e-5 * k, y=0.0, z=0.399675, vx_in=2.0, vy_in=0.0, vz_in=1.0, vx_out=3.0,
+                         vy_out=0.0, vz_out=0.5, vx_b=1.8, vy_b=0.0, vz_b=vz_b, Jz_b=jz_b,
+                         t_b=0.01 * (k + 1) + dur))
+    run = eg.write_run(tmp_path / "run", impacts=eg.impact_frame(rows), stl=False,
+                       cfg=eg.config(**{"release.mode": "feed", "release.n_particles": 10,
+                                        "particles.dem_rho": dem_rho}))
+    assert main(["analyze", str(run), "--quiet"]) == 0
+    prof = pd.read_csv(run / "analysis" / "profile.csv")
+    b = prof.iloc[int(np.argmax(prof["n_impacts"].to_numpy()))]
+    assert (b["n_impacts"], b["n_bounce"], b["n_slide"], b["n_landing"]) == (3, 2, 1, 0)
+    assert b["kappa_n_wall"] == pytest.approx(64.0, rel=1e-6)

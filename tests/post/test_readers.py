@@ -133,9 +133,14 @@ def test_run_json_valid_and_errors(tmp_path):
     assert cfg.geometry.D2 == 0.025 and cfg.release.mode == "layers" and cfg.snapshot_interval == pytest.approx(1e-5)
     # mass of the paper's particle: 1850 * pi * 0.00065^3 / 6 = 2.6602e-7 kg (0.266 mg; the paper states 0.26 mg)
     assert cfg.particles.mass == pytest.approx(2.6602e-7, rel=1e-4)
+    # without the liquid's added mass the DEM's mass is the particle's; with it, dem_rho's
+    assert cfg.particles.dem_mass == cfg.particles.mass
+    path.write_text(json.dumps(eg.config(**{"particles.dem_rho": 2360.0})))
+    assert read_run_config(path).particles.dem_mass == pytest.approx(2.6602e-7 * 2360 / 1850, rel=1e-4)
     for overrides, message in [
         ({"particles.d": None}, "required key 'particles.d' is missing"),
         ({"particles.d": -1.0}, r"particles.d'=-1 is out of range"),
+        ({"particles.dem_rho": 0.0}, r"particles.dem_rho'=0 is out of range"),
         ({"materials.e_pp": 1.5}, r"materials.e_pp'=1.5 is out of range; allowed: \[0, 1\]"),
         ({"release.mode": "burst"}, r"release.mode'='burst' is not allowed; allowed: layers, feed"),
         ({"inlet_velocity": "fast"}, "inlet_velocity' must be a finite number"),

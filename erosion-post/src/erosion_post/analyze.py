@@ -100,7 +100,8 @@ def load_inputs(run_dir: Path | str) -> RunInputs:
 def contact_classes(impacts: pd.DataFrame, config: RunConfig) -> pd.DataFrame:
     """Every contact of the table (all walls) classified as bounce, slide or landing (contacts.py)."""
     p, m = config.particles, config.materials
-    scales = contact_scales(p.d, p.rho, m.E_p, m.nu_p, m.E_w, m.nu_w, config.fluid.mu)
+    # the DEM's contacts and relaxation: of the mass it integrated (with the liquid's added mass, if any)
+    scales = contact_scales(p.d, p.dem_rho or p.rho, m.E_p, m.nu_p, m.E_w, m.nu_w, config.fluid.mu)
     if impacts.empty:
         return classify_contacts(impacts, np.zeros((0, 3)), scales)
     try:
@@ -119,9 +120,12 @@ def impact_kinematics(wall: pd.DataFrame, config: RunConfig, params: AnalysisPar
     # of whatever the contact became (a slide accelerated by the liquid)
     v_out = wall[["vx_b", "vy_b", "vz_b"]].to_numpy(dtype=float)
     v_end = wall[["vx_out", "vy_out", "vz_out"]].to_numpy(dtype=float)
-    v_wall = wall_only_velocity(v_out, wall[["Jx_b", "Jy_b", "Jz_b"]].to_numpy(dtype=float), mass,
-                                np.asarray(config.gravity), wall["t_b"].to_numpy(dtype=float)
-                                - wall["t_on"].to_numpy(dtype=float))
+    # the liquid's impulse and the weight changed the DEM's velocity through the DEM's mass (with the liquid's
+    # added mass: larger than the particle's, and the weight rho V g the same)
+    dem_mass = config.particles.dem_mass
+    v_wall = wall_only_velocity(v_out, wall[["Jx_b", "Jy_b", "Jz_b"]].to_numpy(dtype=float), dem_mass,
+                                np.asarray(config.gravity) * config.particles.mass / dem_mass,
+                                wall["t_b"].to_numpy(dtype=float) - wall["t_on"].to_numpy(dtype=float))
     if params.normal_source == "axis":
         n = np.broadcast_to(AXIS_NORMAL, x.shape).copy()
     else:

@@ -44,10 +44,19 @@ class Fluid:
 class Particles:
     d: float
     rho: float
+    #: the density the DEM integrated the particles with: rho + C_M rho_f with the liquid's added mass (run.json
+    #: particles.dem_rho; rho without it, and for records that predate it). Their weight was rho V g.
+    dem_rho: float | None = None
 
     @property
     def mass(self) -> float:
         return self.rho * math.pi * self.d**3 / 6.0
+
+    @property
+    def dem_mass(self) -> float:
+        """The mass the DEM's forces accelerated (with the added mass, if any): what turns an impulse into a
+        velocity change and sets the contact's Hertz time."""
+        return (self.dem_rho or self.rho) * math.pi * self.d**3 / 6.0
 
 
 @dataclass(frozen=True)
@@ -204,7 +213,9 @@ def read_run_config(path: Path | str) -> RunConfig:
                     model=f["model"]),
         inlet_velocity=float(data["inlet_velocity"]),
         seed=int(data["seed"]),
-        particles=Particles(d=float(data["particles"]["d"]), rho=float(data["particles"]["rho"])),
+        particles=Particles(d=float(data["particles"]["d"]), rho=float(data["particles"]["rho"]),
+                            dem_rho=None if data["particles"].get("dem_rho") is None
+                            else float(data["particles"]["dem_rho"])),
         materials=Materials(**{k: float(m[k]) for k in ("e_pp", "e_pw", "mu_pp", "mu_pw", "E_p", "nu_p", "E_w",
                                                          "nu_w")}),
         dem_dt=float(data["dem"]["dt"]),

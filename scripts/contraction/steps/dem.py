@@ -331,7 +331,9 @@ def run_json_keys(case: Case, n_particles: int) -> dict[str, object]:
     rel = spec.release
     return {
         "member": member_name(case), "seed": rel.seed, "inlet_velocity": case.flow.inlet_velocity,
-        "particles": {"d": spec.particles.d, "rho": spec.particles.rho, "mass": spec.particles.mass},
+        "particles": {"d": spec.particles.d, "rho": spec.particles.rho, "mass": spec.particles.mass,
+                      # the density the DEM integrates with (with coupling.added_mass: rho_p + C_M rho_f)
+                      "dem_rho": case.inertial_density},
         "materials": asdict(m),
         "dem": asdict(spec.dem) | {"n_steps": run_steps(case), "rayleigh_time": spec.rayleigh_time,
                                    "rayleigh_fraction": spec.dem.dt / spec.rayleigh_time,
