@@ -63,17 +63,23 @@ def test_wall_only_velocity_removes_the_liquid_and_gravity():
     np.testing.assert_allclose(out, [[0.0, 0.0, -0.5 - 9.81e-3]])
 
 
-def test_loss_rates_from_the_first_bounce_and_slides_left_out(tmp_path):
-    # two bounces in one bin: first-bounce normal rebound 0.36 of the impact (the end state, after a slide-like
-    # push by the liquid, says otherwise); a long slide in the same bin does not enter the loss rate
-    t_h = SCALES.hertz_time(np.array([1.0]))[0]
+def _two_bounces_and_a_slide(bounce: float, slide: float, impulse: float) -> list[dict]:
+    """Three contacts in one bin: bounces of the given duration leaving at 0.36 and 0.46 of the impact normal
+    speed, the second pushed by the liquid's impulse (-z) on the way; a slide of the given duration."""
     rows = []
-    for k, (dur, vz_b, jz_b) in enumerate(((1.2 * t_h, -0.36, 0.0), (1.2 * t_h, -0.46, -0.1 * RHO * np.pi * D**3 / 6),
-                                           (20 * t_h, -0.02, 0.0))):
+    for k, (dur, vz_b, jz_b) in enumerate(((bounce, -0.36, 0.0), (bounce, -0.46, impulse), (slide, -0.02, 0.0))):
         rows.append(dict(id=k + 1, layer="F", t_on=0.01 * (k + 1), t_off=0.01 * (k + 1) + dur,
                          x=0.0131 + 1e-5 * k, y=0.0, z=0.399675, vx_in=2.0, vy_in=0.0, vz_in=1.0, vx_out=3.0,
                          vy_out=0.0, vz_out=0.5, vx_b=1.8, vy_b=0.0, vz_b=vz_b, Jz_b=jz_b,
                          t_b=0.01 * (k + 1) + dur))
+    return rows
+
+
+def test_loss_rates_from_the_first_bounce_and_slides_left_out(tmp_path):
+    # two bounces in one bin: first-bounce normal rebound 0.36 of the impact (the end state, after a slide-like
+    # push by the liquid, says otherwise); a long slide in the same bin does not enter the loss rate
+    t_h = SCALES.hertz_time(np.array([1.0]))[0]
+    rows = _two_bounces_and_a_slide(1.2 * t_h, 20 * t_h, -0.1 * RHO * np.pi * D**3 / 6)
     run = eg.write_run(tmp_path / "run", impacts=eg.impact_frame(rows), stl=False,
                        cfg=eg.config(**{"release.mode": "feed", "release.n_particles": 10}))
     assert main(["analyze", str(run), "--quiet"]) == 0
@@ -102,15 +108,9 @@ def test_added_mass_runs_remove_the_liquid_impulse_through_the_dem_mass(tmp_path
     scales = contact_scales(D, dem_rho, 5.7e7, 0.25, 2.06e11, 0.3, 0.375)
     t_h = scales.hertz_time(np.array([1.0]))[0]
     assert t_h / SCALES.hertz_time(np.array([1.0]))[0] == pytest.approx((dem_rho / RHO) ** 0.4)
-    rows = []
     near = 0.99 * BOUNCE_HERTZ_FACTOR * t_h
     assert near > BOUNCE_HERTZ_FACTOR * SCALES.hertz_time(np.array([1.0]))[0]
-    for k, (dur, vz_b, jz_b) in enumerate(((near, -0.36, 0.0), (near, -0.46, -0.1 * dem_mass),
-                                           (20 * t_h, -0.02, 0.0))):
-        rows.append(dict(id=k + 1, layer="F", t_on=0.01 * (k + 1), t_off=0.01 * (k + 1) + dur,
-                         x=0.0131 + 1e-5 * k, y=0.0, z=0.399675, vx_in=2.0, vy_in=0.0, vz_in=1.0, vx_out=3.0,
-                         vy_out=0.0, vz_out=0.5, vx_b=1.8, vy_b=0.0, vz_b=vz_b, Jz_b=jz_b,
-                         t_b=0.01 * (k + 1) + dur))
+    rows = _two_bounces_and_a_slide(near, 20 * t_h, -0.1 * dem_mass)
     run = eg.write_run(tmp_path / "run", impacts=eg.impact_frame(rows), stl=False,
                        cfg=eg.config(**{"release.mode": "feed", "release.n_particles": 10,
                                         "particles.dem_rho": dem_rho}))
