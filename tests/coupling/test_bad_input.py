@@ -81,3 +81,17 @@ def test_the_old_force_switches_are_refused_with_the_new_key(tmp_path):
     cfd = prepare_settling(SPEC, tmp_path / "run")
     _set(cfd, "constant/couplingProperties", "buoyancy", "true")
     _expect_stop(cfd, "buoyancy is replaced by the list forceModels")
+
+
+@pytest.mark.parametrize("mode, coefficient, words", [
+    ("twoWay", "0.5", ("forceModels virtualMass needs couplingMode frozenFlow or oneWay",)),
+    ("frozenFlow", "1.5", ("virtualMassCoeffs.coefficient = 1.5 is out of range", "allowed: [0, 1]")),
+])
+def test_virtual_mass_needs_a_one_way_liquid_and_a_coefficient_in_range(tmp_path, mode, coefficient, words):
+    """A hand-written couplingProperties the case file would refuse: the virtual-mass force is not returned to
+    the liquid, so twoWay stops; C_M outside [0, 1] stops."""
+    cfd = prepare_settling(SPEC, tmp_path / "run")
+    _set(cfd, "constant/couplingProperties", "forceModels", "(drag Archimedes virtualMass)")
+    _set(cfd, "constant/couplingProperties", "couplingMode", mode)
+    _set(cfd, "constant/couplingProperties", "virtualMassCoeffs/coefficient", coefficient)
+    _expect_stop(cfd, *words)

@@ -54,3 +54,21 @@ def test_edited_member_toml_reruns_from_the_first_step_it_changes(member):
     assert json.loads((member / "run.json").read_text())["dem"]["end_time"] == 0.02
     imp = pd.read_csv(member / "DEM" / "post" / "impacts.csv")
     assert imp.empty or imp["t_on"].max() <= 0.02 + 1e-9
+
+
+def test_later_options_at_their_default_keep_earlier_members_valid(tmp_path):
+    """A member done before coupling.added_mass and coupling.pressure_gradient existed recorded a digest without
+    them: at their defaults they read as absent, so updating the toolkit does not redo its finished members; set,
+    they make the steps that read them stale."""
+    from contraction.config.caseconfig import load_case
+    from contraction.steps.member import LATER_OPTIONS, step_digest, step_reads
+
+    from ..conftest import DEFAULT_CASE
+
+    case = load_case(DEFAULT_CASE)
+    reads = step_reads(case, "dem")["coupling"]
+    assert set(reads) == set(case.to_dict()["coupling"]) - set(LATER_OPTIONS["coupling"])
+    on = load_case(DEFAULT_CASE, ["coupling.added_mass=0.5"])
+    assert step_reads(on, "dem")["coupling"]["added_mass"] == 0.5
+    assert step_digest(on, "dem", tmp_path) != step_digest(case, "dem", tmp_path)
+    assert step_digest(on, "flow", tmp_path) == step_digest(case, "flow", tmp_path)

@@ -54,19 +54,18 @@ def test_start_from_rest_takes_the_added_mass_response_time(from_rest):
     assert len(r.t) > 1000 and r.t[-1] > 2.9 * r.tau
     assert np.max(np.abs(r.speed - r.theory)) / r.terminal < 5e-3
     assert np.max(np.abs(r.speed - r.without_added_mass)) / r.terminal > 5e-2
-    # the speed it tends to is its weight's, rho_p V g, not the DEM mass's: 1 - exp(-3) of it after 3 tau
-    assert r.speed[-1] == pytest.approx(r.terminal * (1 - math.exp(-r.t[-1] / r.tau)), rel=5e-3)
+    # the speed it tends to is its weight's, rho_p V g / (6 pi mu a), not the DEM mass's
+    assert r.terminal == pytest.approx(RHO_P * volume * 100.0 / (6 * math.pi * 0.026 * 0.325e-3), rel=1e-9)
 
 
 def test_immersed_impact_with_the_added_mass_follows_the_theory_at_st_star(tmp_path, dem_driver):
     """With C_M = 1/2 the model's inertia is the one Legendre et al.'s St* counts: the DEM follows
-    e = e_dry - (1 + e_dry) Lambda / St* (within 0.01; measured 0.0013), the dry restitution stays e_pw, and it
-    rebounds at launch St 28 and 30, where without the added mass it does not (test_lubrication's curve)."""
+    e = e_dry - (1 + e_dry) Lambda / St*, St* = (rho_p + rho_f / 2) v d / (9 mu) (within 0.01; measured 0.002),
+    the dry restitution stays e_pw, and it rebounds at launch St 28 and 30, where without the added mass it does
+    not (test_lubrication's curve)."""
     df = ic.restitution_curve(tmp_path, (20.0, 28.0, 30.0, 40.0, 100.0), extra=(f"coupling.added_mass={C_M}",))
     assert df["e_dry"].iloc[0] == pytest.approx(0.36, abs=0.01)
-    np.testing.assert_allclose(df["St_dem"], df["St_star"], rtol=1e-12)
-    assert (df["e"] - df["rough_sphere"]).abs().max() <= 0.01, df.to_string()
-    np.testing.assert_allclose(df["rough_sphere"], df["rough_sphere_added_mass"], rtol=1e-9, atol=1e-12)
+    assert (df["e"] - df["rough_sphere_added_mass"]).abs().max() <= 0.01, df.to_string()
     launch = df.set_index("St_launch")["e"]
     assert launch[20.0] == 0 and launch[28.0] > 0.02 and launch[30.0] > launch[28.0]
 
@@ -74,11 +73,14 @@ def test_immersed_impact_with_the_added_mass_follows_the_theory_at_st_star(tmp_p
 def test_feed_inserts_the_same_number_of_particles(tmp_path):
     """A continuous feed's LIGGGHTS mass rate is of the DEM's density: scaled with it, the number of particles per
     second (the concentration's) stays."""
-    rates = {}
+    per_second = {}
     for added_mass in (0.0, C_M):
         run = tmp_path / f"feed{added_mass}"
         render_dem(case_with(f"coupling.added_mass={added_mass}", "release.mode='feed'"), run)
-        line = [w for w in (run / "DEM" / "feed.in").read_text().split("\n") if w.startswith("fix") and "massrate" in w]
-        words = line[0].split()
-        rates[added_mass] = float(words[words.index("massrate") + 1])
-    assert rates[C_M] / rates[0.0] == pytest.approx((RHO_P + C_M * RHO_F) / RHO_P, rel=1e-12)
+        fixes = [ln.split() for ln in (run / "DEM" / "feed.in").read_text().splitlines() if ln.startswith("fix")]
+        template = next(w for w in fixes if "particletemplate/sphere" in w)
+        density = float(template[template.index("density") + 2])
+        assert density == pytest.approx(RHO_P + added_mass * RHO_F)
+        insert = next(w for w in fixes if "massrate" in w)
+        per_second[added_mass] = float(insert[insert.index("massrate") + 1]) / (density * math.pi * 0.65e-3**3 / 6)
+    assert per_second[C_M] == pytest.approx(per_second[0.0], rel=1e-12)

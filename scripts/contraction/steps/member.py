@@ -73,13 +73,28 @@ def _marker_fields(path: Path) -> dict[str, str]:
     return dict(ln.split(" ", 1) for ln in lines[1:] if " " in ln)
 
 
-def step_digest(case: Case, step: str, run_dir: Path) -> str:
-    """The digest of what ``step`` is done from: the case-file sections it reads and the stamp of the step
-    before it (so that a step redone makes every later one stale)."""
+#: case-file options added after members were first recorded: at their default they read as their absence, so
+#: that a member done before they existed is not redone for them
+LATER_OPTIONS: dict[str, dict[str, object]] = {"coupling": {"added_mass": 0.0, "pressure_gradient": False}}
+
+
+def step_reads(case: Case, step: str) -> dict[str, object]:
+    """The case-file sections ``step`` reads (Case.to_dict), without the later options at their defaults."""
     d = case.to_dict()
+    reads = {k: d[k] for k in STEP_INPUTS[step]}
+    for section, defaults in LATER_OPTIONS.items():
+        if isinstance(reads.get(section), dict):
+            reads[section] = {k: v for k, v in reads[section].items()
+                              if not (k in defaults and v == defaults[k])}
+    return reads
+
+
+def step_digest(case: Case, step: str, run_dir: Path) -> str:
+    """The digest of what ``step`` is done from: the case-file sections it reads (step_reads) and the stamp of
+    the step before it (so that a step redone makes every later one stale)."""
     i = STEPS.index(step)
     before = _marker_fields(done_marker(run_dir, STEPS[i - 1])).get("stamp", "") if i else ""
-    text = json.dumps({"step": step, "reads": {k: d[k] for k in STEP_INPUTS[step]}, "after": before},
+    text = json.dumps({"step": step, "reads": step_reads(case, step), "after": before},
                       sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 

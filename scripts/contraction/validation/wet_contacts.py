@@ -118,9 +118,10 @@ def rough_sphere_restitution(stokes: float | np.ndarray, e_dry: float, *, roughn
     v Lambda / St on the way in and on the way out (Lambda = film_resistance_integral; 1/St = 9 mu / (2 rho_p a
     v)); at contact the dry restitution acts. So e = e_dry - (1 + e_dry) Lambda / St, and no rebound below
     St_c = (1 + e_dry) Lambda / e_dry (Davis, Serayssol & Hinch 1986, J. Fluid Mech. 163, their rigid limit with
-    the roughness cut-off; Barnocky & Davis 1988). St is that of the inertia the sphere moves with: St for the
-    DEM's particle, which carries no added mass; St* (added_mass_stokes_number) for a sphere that carries it
-    outside the contact, the picture of Legendre et al., in which the contact itself is instantaneous."""
+    the roughness cut-off; Barnocky & Davis 1988). St is that of the inertia the sphere moves with: St
+    for a DEM particle without the liquid's added mass (coupling.added_mass = 0, the default); St*
+    (added_mass_stokes_number) for one that carries it, C_M = 1/2, the picture of Legendre et al., in which the
+    contact itself is instantaneous."""
     st = np.asarray(stokes, dtype=float)
     if np.any(st <= 0):
         raise ValueError("the Stokes number must be positive")

@@ -16,12 +16,15 @@ Description
       weight stays rho_p V g), which every DEM force then accelerates;
     - this model adds the other part, the liquid's own acceleration at the
       particle's cell, explicit over the coupling interval:
-          f = C_M rho_f V_p Du/Dt,   Du/Dt = ddt(U) + (U . grad) U.
+          f = C_M rho_f V_p Du/Dt,   Du/Dt = dU/dt + (U . grad) U,
+      dU/dt differenced between the liquids of the last two coupling steps
+      (the particles move before the liquid is solved again; zero in
+      frozenFlow, where the liquid does not change).
 
     C_M is virtualMassCoeffs.coefficient (0.5: a sphere in an unbounded
     liquid); the case's coupling.added_mass sets it and the DEM's density
-    together. The force is not returned to the liquid: the case refuses it
-    with twoWay coupling.
+    together. The force is not returned to the liquid, so twoWay coupling
+    is refused.
 
 SourceFiles
     virtualMass.C
@@ -48,16 +51,17 @@ class virtualMass
         //- The liquid's acceleration Du/Dt [m/s2]
         tmp<volVectorField> DUDt_;
 
+        //- The liquid of the last correct() and its time (for dU/dt)
+        autoPtr<volVectorField> Uprev_;
+        scalar tPrev_ = 0;
+
 public:
 
     TypeName("virtualMass");
 
     virtualMass(const dictionary& dict, const fvMesh& mesh);
 
-    void correct(const volVectorField& U, const volScalarField& p) override
-    {
-        DUDt_ = fvc::ddt(U) + (U & fvc::grad(U));
-    }
+    void correct(const volVectorField& U, const volScalarField& p) override;
 
     void add(const particleState& s, scalar& K, vector& f) const override
     {
