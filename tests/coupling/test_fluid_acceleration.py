@@ -1,0 +1,37 @@
+"""The fluid-acceleration forces against their definitions, through couplingFoam + LIGGGHTS (real binaries): a
+particle at rest in a prescribed linear frozen liquid, no drag, no gravity (validation/fluid_acceleration.py).
+virtualMass gives C_M rho_f V (U . grad) U, pressureGradient -rho_f V grad p, both on the DEM's mass
+(rho_p + C_M rho_f) V, both within 1e-6 (measured: to rounding)."""
+
+from __future__ import annotations
+
+import pytest
+from contraction.validation.fluid_acceleration import AccelerationSpec, run_acceleration
+
+pytestmark = pytest.mark.openfoam
+
+
+@pytest.mark.parametrize("force, added_mass", [("virtualMass", 0.5), ("pressureGradient", 0.5),
+                                               ("pressureGradient", 0.0)])
+def test_particle_accelerates_as_the_force_defines(tmp_path, force, added_mass):
+    r = run_acceleration(AccelerationSpec(force=force, added_mass=added_mass), tmp_path / "run")
+    assert r["acceleration"] == pytest.approx(r["expected"], rel=1e-6), r
+    # a constant force: the speed grows linearly, and the particle stays in its cell
+    assert r["linearity"] < 1e-3 and r["moved"] < 0.01 * r["cell_size"]
+
+
+@pytest.mark.parametrize("force", ["virtualMass", "pressureGradient"])
+def test_in_an_accelerating_liquid_the_local_acceleration_acts(tmp_path, force):
+    """oneWay, the liquid solved: a channel whose inlet speed grows as a_t t carries a uniform liquid with
+    Du/Dt = a_t and -grad p = a_t: the particle accelerates at C_M rho_f a_t / rho_i (virtualMass, its dU/dt
+    differenced between coupling steps) or rho_f a_t / rho_i (pressureGradient): within 1e-4 (measured 3e-6)."""
+    r = run_acceleration(AccelerationSpec(force=force, liquid="accelerating"), tmp_path / "run")
+    assert r["acceleration"] == pytest.approx(r["expected"], rel=1e-4), r
+    assert r["linearity"] < 1e-4 and r["moved"] < 0.01 * r["cell_size"]
+
+
+def test_an_unknown_force_is_named():
+    with pytest.raises(ValueError, match="force = 'lift' is not known; allowed: virtualMass, pressureGradient"):
+        AccelerationSpec(force="lift")
+    with pytest.raises(ValueError, match="liquid = 'swirl' is not known; allowed: strained, accelerating"):
+        AccelerationSpec(liquid="swirl")
