@@ -1,7 +1,8 @@
 """The fluid-acceleration forces against their definitions, through couplingFoam + LIGGGHTS (real binaries): a
 particle at rest in a prescribed linear frozen liquid, no drag, no gravity (validation/fluid_acceleration.py).
 virtualMass gives C_M rho_f V (U . grad) U, pressureGradient -rho_f V grad p, both on the DEM's mass
-(rho_p + C_M rho_f) V, both within 1e-6 (measured: to rounding)."""
+(rho_p + C_M rho_f) V, the fields read at the particle's centre (interpolation, the default) or its cell's centre
+(interpolation false), within 1e-5."""
 
 from __future__ import annotations
 
@@ -11,11 +12,13 @@ from contraction.validation.fluid_acceleration import AccelerationSpec, run_acce
 pytestmark = pytest.mark.openfoam
 
 
-@pytest.mark.parametrize("force, added_mass", [("virtualMass", 0.5), ("pressureGradient", 0.5),
-                                               ("pressureGradient", 0.0)])
-def test_particle_accelerates_as_the_force_defines(tmp_path, force, added_mass):
-    r = run_acceleration(AccelerationSpec(force=force, added_mass=added_mass), tmp_path / "run")
-    assert r["acceleration"] == pytest.approx(r["expected"], rel=1e-6), r
+@pytest.mark.parametrize("force, added_mass, interpolation", [
+    ("virtualMass", 0.5, True), ("virtualMass", 0.5, False), ("pressureGradient", 0.5, True),
+    ("pressureGradient", 0.0, False)])
+def test_particle_accelerates_as_the_force_defines(tmp_path, force, added_mass, interpolation):
+    spec = AccelerationSpec(force=force, added_mass=added_mass, interpolation=interpolation)
+    r = run_acceleration(spec, tmp_path / "run")
+    assert r["acceleration"] == pytest.approx(r["expected"], rel=1e-5), r
     # a constant force: the speed grows linearly, and the particle stays in its cell
     assert r["linearity"] < 1e-3 and r["moved"] < 0.01 * r["cell_size"]
 
@@ -35,3 +38,5 @@ def test_an_unknown_force_is_named():
         AccelerationSpec(force="lift")
     with pytest.raises(ValueError, match="liquid = 'swirl' is not known; allowed: strained, accelerating"):
         AccelerationSpec(liquid="swirl")
+    with pytest.raises(ValueError, match=r"offset = 0.5 cells leaves the particle's cell; allowed: \(-0.5, 0.5\)"):
+        AccelerationSpec(offset=0.5)

@@ -1,11 +1,14 @@
 """Validation of the fluid-acceleration forces (coupling.added_mass's virtualMass, coupling.pressure_gradient's
 pressureGradient) against their definitions, through couplingFoam + LIGGGHTS: one particle at rest, without drag
 and gravity, in a prescribed frozen liquid U = (0, 0, a z), p = b z (kinematic), in the liquid box
-(foam-templates/coupledBox). Both fields are linear, so the cell gradients are exact in an interior cell; in the
-particle's cell (centre z_c) Du/Dt = (U . grad) U = (0, 0, a^2 z_c) and grad p = (0, 0, b). The only force is then
-constant while the particle stays in its cell, and its axial speed grows as v = A t with
+(foam-templates/coupledBox). Both fields are linear, so the cell gradients are exact in an interior cell:
+Du/Dt = (U . grad) U = (0, 0, a^2 z) and grad p = (0, 0, b). The particle starts off its cell's centre z_c, at
+z_0 = z_c + offset (a fraction of the cell); the force models read the fields as couplingProperties'
+interpolation says: cellPoint-interpolated at the particle's centre (true), exact for a linear field, or the cell's
+value (false). The force is then constant to the particle's small displacement, and its axial speed grows as
+v = A t with
 
-    virtualMass:       A = C_M rho_f a^2 z_c / rho_i
+    virtualMass:       A = C_M rho_f a^2 z / rho_i,   z = z_0 (interpolated) or z_c (the cell's value)
     pressureGradient:  A = -rho_f b / rho_i,
 
 rho_i = rho_p + C_M rho_f the DEM's density (Case.inertial_density).
@@ -40,6 +43,8 @@ class AccelerationSpec:
     pressure_slope: float = 10.0        # b: p = b z (kinematic pressure, m/s2)
     added_mass: float = 0.5             # C_M (the DEM's density rho_p + C_M rho_f)
     cell: tuple[int, int, int] = (2, 2, 4)   # the particle's cell (interior) in the 4 x 4 x 8 box
+    offset: float = 0.3                 # the particle's start above its cell's centre (cells)
+    interpolation: bool = True          # couplingProperties interpolation: the fields at the particle or its cell
     end_time: float = 1e-4
 
     def __post_init__(self) -> None:
@@ -48,6 +53,9 @@ class AccelerationSpec:
         if self.liquid not in LIQUIDS:
             raise ValueError(f"fluid acceleration: liquid = {self.liquid!r} is not known; "
                              f"allowed: {', '.join(LIQUIDS)}")
+        if not -0.5 < self.offset < 0.5:
+            raise ValueError(f"fluid acceleration: offset = {self.offset!r} cells leaves the particle's cell; "
+                             "allowed: (-0.5, 0.5)")
 
     def settling_spec(self) -> SettlingSpec:
         mode = "oneWay" if self.liquid == "accelerating" else "frozenFlow"
@@ -65,13 +73,14 @@ def cell_centres(s: SettlingSpec) -> np.ndarray:
     return np.column_stack([xx.ravel(), yy.ravel(), zz.ravel()])
 
 
-def expected_acceleration(spec: AccelerationSpec, z_c: float) -> float:
+def expected_acceleration(spec: AccelerationSpec, z_c: float, z_0: float) -> float:
     s = spec.settling_spec()
     if spec.liquid == "accelerating":
         share = spec.added_mass if spec.force == "virtualMass" else 1.0
         return share * s.rho_f * spec.acceleration / s.inertial_density
     if spec.force == "virtualMass":
-        return spec.added_mass * s.rho_f * spec.strain**2 * z_c / s.inertial_density
+        z = z_0 if spec.interpolation else z_c
+        return spec.added_mass * s.rho_f * spec.strain**2 * z / s.inertial_density
     return -s.rho_f * spec.pressure_slope / s.inertial_density
 
 
@@ -83,10 +92,11 @@ def run_acceleration(spec: AccelerationSpec, run_dir: str | Path) -> dict[str, f
     centres = cell_centres(s)
     lz, (nx, ny, nz) = s.box[2], s.cells
     i, j, k = spec.cell
-    x0, y0, z0 = centres[i + nx * (j + ny * k)]
+    x0, y0, z_c = centres[i + nx * (j + ny * k)]
+    z0 = z_c + spec.offset * lz / nz
     values = template_values(s)
     values.update({"force_models": f"({spec.force})", "x0": float(x0), "y0": float(y0), "z0": float(z0),
-                   "added_mass": spec.added_mass})
+                   "added_mass": spec.added_mass, "interpolation": "true" if spec.interpolation else "false"})
     if spec.liquid == "strained":
         values.update({"sides_u_type": "zeroGradient", "bottom_u_type": "zeroGradient", "top_u_type": "zeroGradient"})
     else:
@@ -115,6 +125,7 @@ def run_acceleration(spec: AccelerationSpec, run_dir: str | Path) -> dict[str, f
     keep = t > 2.5 * s.cfd_dt if spec.liquid == "accelerating" else np.ones_like(t, dtype=bool)
     t, z, vz = t[keep], z[keep], vz[keep]
     slope, offset = (float(c) for c in np.polyfit(t, vz, 1))
-    return {"acceleration": slope, "expected": expected_acceleration(spec, float(z0)), "z_c": float(z0),
+    return {"acceleration": slope, "expected": expected_acceleration(spec, float(z_c), float(z0)),
+            "z_c": float(z_c), "z_0": float(z0),
             "moved": float(np.max(np.abs(z - z0))), "cell_size": lz / nz,
             "linearity": float(np.max(np.abs(vz - slope * t - offset)) / max(abs(slope) * t[-1], 1e-30))}

@@ -80,7 +80,7 @@ Foam::cfdemCloud::cfdemCloud(const volVectorField& U, const volScalarField& p)
     mode_(readChoice(properties_, "couplingMode", couplingModeNames)),
     ddtAlpha_(ddtAlphaModel::New(properties_, mesh_)),
     rhoF_(properties_.get<scalar>("rhoFluid")),
-    interpolate_(properties_.getOrDefault<bool>("interpolation", true)),
+    interpolate_(interpolationSwitch(properties_)),
     exchange_(nullptr),
     voidFraction_(voidFractionModel::New(properties_, mesh_)),
     forces_(forceModel::NewList(properties_, mesh_)),
@@ -290,7 +290,7 @@ void Foam::cfdemCloud::computeForces
 
         const vector uf = interpolate_ ? UInterp.interpolate(x_[i], c) : U[c];
         const vector ur = uf - v_[i];
-        const particleState s{c, d, Vp, uf, ur, alpha_[c], nu[c]*rhoF_};
+        const particleState s{c, x_[i], d, Vp, uf, ur, alpha_[c], nu[c]*rhoF_};
         scalar K = 0;
         vector f(Zero);
         for (const forceModel& model : forces_)

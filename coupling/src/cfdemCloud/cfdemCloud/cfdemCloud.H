@@ -53,7 +53,7 @@ Description
         dragModel         DallaValle;   // the drag force's law
         alphaMin          0.2;
         ddtAlpha          particleFlux; // particleFlux | timeDerivative
-        interpolation     true;        // cellPoint interpolation of U at the particle
+        interpolation     true;        // cellPoint interpolation of the liquid at the particle (U, grad p, Du/Dt)
         rhoFluid          1020;        // liquid density [kg/m3]
         g                 (0 0 -9.81);
         rayleighCheck     { youngsModulus 5e6; poissonsRatio 0.25; density 1850; maxFraction 0.3; }

@@ -7,11 +7,18 @@ namespace Foam
     defineRunTimeSelectionTable(forceModel, dictionary);
 }
 
+bool Foam::interpolationSwitch(const dictionary& couplingProperties)
+{
+    return couplingProperties.getOrDefault<bool>("interpolation", true);
+}
+
+
 Foam::forceModel::forceModel(const dictionary& dict, const fvMesh& mesh)
 :
     dict_(dict),
     mesh_(mesh),
-    rhoF_(dict.get<scalar>("rhoFluid"))
+    rhoF_(dict.get<scalar>("rhoFluid")),
+    interpolate_(interpolationSwitch(dict))
 {}
 
 

@@ -22,6 +22,12 @@ Description
         virtualMass       the added mass's liquid part C_M rho_f V_p Du/Dt f
                           (its inertia part is the DEM's density)
 
+    The liquid's fields are read at a particle as couplingProperties'
+    interpolation says (interpolationSwitch): cellPoint-interpolated at its
+    centre (true, the default, as CFDEMcoupling's interpolation switch), or
+    the value of its cell (false); the cloud's liquid velocity, and the
+    fields of pressureGradient and virtualMass (particleField), alike.
+
 SourceFiles
     forceModel.C
 
@@ -34,6 +40,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "PtrList.H"
 #include "runTimeSelectionTables.H"
+#include "interpolationCellPoint.H"
 
 namespace Foam
 {
@@ -42,12 +49,51 @@ namespace Foam
 struct particleState
 {
     label cell;
+    point x;           // centre [m]
     scalar d;          // diameter [m]
     scalar Vp;         // volume [m3]
     vector uf;         // liquid velocity at the particle [m/s]
     vector ur;         // slip u_f - v_p [m/s]
     scalar alpha;      // void fraction of the cell
     scalar muF;        // dynamic viscosity of the liquid in the cell [Pa s]
+};
+
+
+//- couplingProperties' interpolation (default true): the one reading of the
+//  switch, for the cloud and the force models
+bool interpolationSwitch(const dictionary& couplingProperties);
+
+
+//- A vector field of the liquid as the particles read it: interpolated
+//  (cellPoint) at the particle's centre, or its cell's value
+class particleField
+{
+        tmp<volVectorField> field_;
+        autoPtr<interpolationCellPoint<vector>> interpolation_;
+
+public:
+
+        //- Hold a new field (the interpolation of the old one is dropped
+        //  first: it refers to the field)
+        void reset(tmp<volVectorField>&& field, const bool interpolate)
+        {
+            interpolation_.clear();
+            field_ = std::move(field);
+            if (interpolate)
+            {
+                interpolation_.reset
+                (
+                    new interpolationCellPoint<vector>(field_())
+                );
+            }
+        }
+
+        vector at(const particleState& s) const
+        {
+            return interpolation_.valid()
+              ? interpolation_->interpolate(s.x, s.cell)
+              : field_()[s.cell];
+        }
 };
 
 
@@ -59,6 +105,8 @@ protected:
         const fvMesh& mesh_;
         //- Liquid density [kg/m3] (couplingProperties rhoFluid)
         const scalar rhoF_;
+        //- Read the fields at the particle's centre (interpolationSwitch)
+        const bool interpolate_;
 
 public:
 

@@ -6,8 +6,9 @@ Class
 
 Description
     The liquid's pressure gradient on the particle's volume, explicit:
-    f = -rho_f V_p grad(p) in the particle's cell (p kinematic, as the
-    incompressible solvers hold it).
+    f = -rho_f V_p grad(p) at the particle (particleField: interpolated at
+    its centre or its cell's value; p kinematic, as the incompressible
+    solvers hold it).
 
 \*---------------------------------------------------------------------------*/
 
@@ -25,7 +26,7 @@ class pressureGradient
 :
     public forceModel
 {
-        tmp<volVectorField> gradP_;
+        particleField gradP_;
 
 public:
 
@@ -35,12 +36,12 @@ public:
 
     void correct(const volVectorField& U, const volScalarField& p) override
     {
-        gradP_ = fvc::grad(p);
+        gradP_.reset(fvc::grad(p), interpolate_);
     }
 
     void add(const particleState& s, scalar& K, vector& f) const override
     {
-        f -= rhoF_*s.Vp*gradP_()[s.cell];
+        f -= rhoF_*s.Vp*gradP_.at(s);
     }
 };
 

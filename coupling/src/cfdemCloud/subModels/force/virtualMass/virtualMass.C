@@ -80,5 +80,5 @@ void Foam::forceModels::virtualMass::correct
         );
     }
     tPrev_ = t;
-    DUDt_ = tDUDt;
+    DUDt_.reset(std::move(tDUDt), interpolate_);
 }

@@ -15,7 +15,8 @@ Description
       rho_p + C_M rho_f (and scales its gravity by rho_p over it, so the
       weight stays rho_p V g), which every DEM force then accelerates;
     - this model adds the other part, the liquid's own acceleration at the
-      particle's cell, explicit over the coupling interval:
+      particle (particleField: interpolated at its centre or its cell's
+      value), explicit over the coupling interval:
           f = C_M rho_f V_p Du/Dt,   Du/Dt = dU/dt + (U . grad) U,
       dU/dt differenced between the liquids of the last two coupling steps
       (the particles move before the liquid is solved again; zero in
@@ -49,7 +50,7 @@ class virtualMass
         const scalar coefficient_;
 
         //- The liquid's acceleration Du/Dt [m/s2]
-        tmp<volVectorField> DUDt_;
+        particleField DUDt_;
 
         //- The liquid of the last correct() and its time (for dU/dt)
         autoPtr<volVectorField> Uprev_;
@@ -65,7 +66,7 @@ public:
 
     void add(const particleState& s, scalar& K, vector& f) const override
     {
-        f += coefficient_*rhoF_*s.Vp*DUDt_()[s.cell];
+        f += coefficient_*rhoF_*s.Vp*DUDt_.at(s);
     }
 
     word description() const override
