@@ -46,6 +46,7 @@ def test_member_check_reads_the_flow_at_the_contacts(tiny_study, tmp_path, capsy
     assert (sampled["grad_p"] > 0).all()
     # the finite-size part is a correction: small against the gradient itself on the preset's cells
     assert (sampled["finite_size"] < 0.5).all() and (sampled["resolution"] < 0.5).all()
+    assert (sampled["finite_size_along"].abs() <= sampled["finite_size"] + 1e-12).all()
     assert "finite_size_median" in capsys.readouterr().out
 
 

@@ -11,8 +11,9 @@ give the finite-size part at r = a without the gradient at the centre:
 The check reads a finished member's flow (its `flow/` case, the latest time) with OpenFOAM's own cellPoint
 sampling: p on two spheres around each first contact's centre with a wall (0.95 a, inside the liquid at contact,
 and 0.5 a) and grad(p) (fvc::grad, the force model's field) at the centre. It reports, per first contact, the
-finite-size part and the difference between the 0.5 a average and the centre's value (two discretisations of one
-gradient: a measure of what the mesh resolves there), both relative to the gradient.
+finite-size part (its size, and its component along grad p) and the difference between the 0.5 a average and
+the centre's value (two discretisations of one gradient: a measure of what the mesh resolves there), all relative
+to the gradient.
 
     python -m contraction.validation.finite_size runs/<study>/<member> [...] --out finite-size.csv
 """
@@ -134,10 +135,12 @@ def finite_size_table(member: Path, radius: float) -> pd.DataFrame:
         outer = surface_average_gradient(block_p[1:1 + count], n, w, OUTER * radius)
         inner = surface_average_gradient(block_p[1 + count:], n, w, INNER * radius)
         size = np.linalg.norm(centre_grad)
+        part = finite_size_part(outer, inner, radius, OUTER * radius, INNER * radius)
         rows.append({"id": contacts.at[i, "id"], "L_mm": contacts.at[i, "L_mm"],
                      "vn_in": abs(contacts.at[i, "vn_in"]), "grad_p": size,
-                     "finite_size": np.linalg.norm(finite_size_part(outer, inner, radius, OUTER * radius,
-                                                                     INNER * radius)) / size,
+                     "finite_size": np.linalg.norm(part) / size,
+                     # its component along grad p: > 0 where the volume's force is the stronger
+                     "finite_size_along": float(part @ centre_grad) / size**2,
                      "resolution": np.linalg.norm(inner - centre_grad) / size})
     return pd.DataFrame(rows)
 
@@ -152,6 +155,7 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
         "grad_p_median": grouped["grad_p"].median(),
         "finite_size_median": grouped["finite_size"].median(),
         "finite_size_p90": grouped["finite_size"].quantile(0.9),
+        "along_median": grouped["finite_size_along"].median(),
         "resolution_median": grouped["resolution"].median()})
 
 
