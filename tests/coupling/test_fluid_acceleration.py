@@ -12,11 +12,14 @@ from contraction.validation.fluid_acceleration import AccelerationSpec, run_acce
 pytestmark = pytest.mark.openfoam
 
 
-@pytest.mark.parametrize("force, added_mass, interpolation", [
-    ("virtualMass", 0.5, True), ("virtualMass", 0.5, False), ("pressureGradient", 0.5, True),
-    ("pressureGradient", 0.0, False)])
-def test_particle_accelerates_as_the_force_defines(tmp_path, force, added_mass, interpolation):
-    spec = AccelerationSpec(force=force, added_mass=added_mass, interpolation=interpolation)
+@pytest.mark.parametrize("force, added_mass, interpolation, pressure", [
+    ("virtualMass", 0.5, True, "linear"), ("virtualMass", 0.5, False, "linear"),
+    ("pressureGradient", 0.5, True, "linear"), ("pressureGradient", 0.0, False, "linear"),
+    ("pressureGradient", 0.5, True, "quadratic"), ("pressureGradient", 0.5, False, "quadratic")])
+def test_particle_accelerates_as_the_force_defines(tmp_path, force, added_mass, interpolation, pressure):
+    """A grad p or Du/Dt that varies along z (virtualMass; pressureGradient with p = b z^2 / 2) tells the
+    particle's centre (interpolated) from its cell's centre (not) apart: 6.7 %."""
+    spec = AccelerationSpec(force=force, added_mass=added_mass, interpolation=interpolation, pressure=pressure)
     r = run_acceleration(spec, tmp_path / "run")
     assert r["acceleration"] == pytest.approx(r["expected"], rel=1e-5), r
     # a constant force: the speed grows linearly, and the particle stays in its cell
@@ -38,5 +41,7 @@ def test_an_unknown_force_is_named():
         AccelerationSpec(force="lift")
     with pytest.raises(ValueError, match="liquid = 'swirl' is not known; allowed: strained, accelerating"):
         AccelerationSpec(liquid="swirl")
+    with pytest.raises(ValueError, match="pressure = 'cubic' is not known; allowed: linear, quadratic"):
+        AccelerationSpec(pressure="cubic")
     with pytest.raises(ValueError, match=r"offset = 0.5 cells leaves the particle's cell; allowed: \(-0.5, 0.5\)"):
         AccelerationSpec(offset=0.5)

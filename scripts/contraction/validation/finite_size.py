@@ -9,11 +9,13 @@ give the finite-size part at r = a without the gradient at the centre:
     finite-size part = a^2 / 10 lap(grad p) = (<grad p>_outer - <grad p>_inner) a^2 / (r_outer^2 - r_inner^2).
 
 The check reads a finished member's flow (its `flow/` case, the latest time) with OpenFOAM's own cellPoint
-sampling: p on two spheres around each first contact's centre with a wall (0.95 a, inside the liquid at contact,
-and 0.5 a) and grad(p) (fvc::grad, the force model's field) at the centre. It reports, per first contact, the
-finite-size part (its size, and its component along grad p) and the difference between the 0.5 a average and
-the centre's value (two discretisations of one gradient: a measure of what the mesh resolves there), all relative
-to the gradient.
+sampling: p on two spheres around the centre of each particle's first contact with the reducing wall (L >= 0;
+0.95 a, inside the liquid at contact, and 0.5 a) and grad(p) (fvc::grad, the force model's field, interpolated to
+the centre). The sphere quadrature is exact for polynomials of degree below 24; the sampled p is piecewise linear
+(cellPoint), so the averages carry the mesh's resolution. It reports, per contact, the finite-size part (its size,
+and its component along grad p) and the resolution: the difference between grad p at the centre extrapolated from
+the two spheres (the same expansion) and the interpolated grad(p) field there, two discretisations of one
+gradient; all relative to the gradient. a is the member's particle radius (run.json particles.d / 2).
 
     python -m contraction.validation.finite_size runs/<study>/<member> [...] --out finite-size.csv
 """
@@ -21,6 +23,7 @@ to the gradient.
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import subprocess
 import sys
@@ -75,9 +78,18 @@ def _is_number(text: str) -> bool:
     return True
 
 
+def _run(command: list[str], case: Path) -> None:
+    r = subprocess.run([*command, "-latestTime", "-case", str(case)], env=foam_env(), capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        tail = (r.stdout + r.stderr).strip().splitlines()[-12:]
+        raise RuntimeError(f"{' '.join(command)} failed on a copy of the flow:\n" + "\n".join(tail))
+
+
 def sample_flow(flow: Path, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """p and grad(p) at `points` (cellPoint), from a copy of the flow case (the member's own is not touched).
-    Points outside the mesh come back as NaN."""
+    Points outside the mesh come back as NaN. The sampler writes each found point's input index as its distance
+    (cloud set, axis distance), by which the values are put back in order."""
     time = latest_time(flow)
     with tempfile.TemporaryDirectory(prefix="finite-size-") as tmp:
         case = Path(tmp) / "case"
@@ -85,42 +97,50 @@ def sample_flow(flow: Path, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]
             shutil.copytree(flow / part, case / part)
         (case / time).mkdir()
         shutil.copy2(flow / time / "p", case / time / "p")
-        env = foam_env()
-        run = ["-latestTime", "-case", str(case)]
-        subprocess.run(["postProcess", "-func", "grad(p)", *run], env=env, check=True, capture_output=True)
+        _run(["postProcess", "-func", "grad(p)"], case)
         listed = "\n".join("(%.12g %.12g %.12g)" % tuple(q) for q in points)
         (case / "system" / "sampleSpheres").write_text(
             "FoamFile { version 2.0; format ascii; class dictionary; object sampleSpheres; }\n"
             "functions { spheres { type sets; libs (\"libsampling.so\"); interpolationScheme cellPoint;\n"
-            "setFormat raw; writePrecision 14; fields (p grad(p));\n"
-            f"sets ( points {{ type cloud; axis xyz; points (\n{listed}\n); }} ); }} }}\n")
-        subprocess.run(["postProcess", "-dict", "system/sampleSpheres", "-fields", "(p grad(p))", *run], env=env,
-                       check=True, capture_output=True)
+            "setFormat raw; fields (p grad(p));\n"
+            f"sets ( points {{ type cloud; axis distance; points (\n{listed}\n); }} ); }} }}\n")
+        _run(["postProcess", "-dict", "system/sampleSpheres", "-fields", "(p grad(p))"], case)
         out = case / "postProcessing" / "spheres" / time
-        p = _by_point(np.loadtxt(out / "points_p.xy", ndmin=2), points, 1)[:, 0]
-        grad = _by_point(np.loadtxt(out / "points_grad(p).xy", ndmin=2), points, 3)
+        p = _by_index(np.loadtxt(out / "points_p.xy", ndmin=2), len(points), 1)[:, 0]
+        grad = _by_index(np.loadtxt(out / "points_grad(p).xy", ndmin=2), len(points), 3)
     return p, grad
 
 
-def _by_point(table: np.ndarray, points: np.ndarray, columns: int) -> np.ndarray:
-    """The sampled values in the order of `points` (the sampler drops the points it cannot locate)."""
-    found = {tuple(np.round(row[:3], 9)): row[3:3 + columns] for row in table}
-    values = np.full((len(points), columns), np.nan)
-    for i, q in enumerate(points):
-        values[i] = found.get(tuple(np.round(q, 9)), np.nan)
+def _by_index(table: np.ndarray, count: int, columns: int) -> np.ndarray:
+    """The sampled values in the order of the input points: the first column is each found point's index."""
+    values = np.full((count, columns), np.nan)
+    index = np.rint(table[:, 0]).astype(int)
+    if len(table) and (index.min() < 0 or index.max() >= count or len(set(index)) != len(index)):
+        raise RuntimeError("the sampler's point indices do not match the points sent")
+    values[index] = table[:, 1:1 + columns]
     return values
 
 
 def member_contacts(member: Path) -> pd.DataFrame:
-    """Each particle's first contact with a wall, from the member's analysis (centre, L, normal speed)."""
+    """Each particle's first contact with the reducing wall (L >= 0), from the member's analysis (centre, L,
+    normal speed)."""
     impacts = pd.read_csv(member / "analysis" / "impacts.csv")
     first = impacts[impacts["first_contact"].astype(bool) & (impacts["L_mm"] >= 0)]
-    return first[["id", "x", "y", "z", "r_m", "L_mm", "vn_in"]].reset_index(drop=True)
+    return first[["id", "x", "y", "z", "L_mm", "vn_in"]].reset_index(drop=True)
 
 
-def finite_size_table(member: Path, radius: float) -> pd.DataFrame:
+def particle_radius(member: Path) -> float:
+    """The member's particle radius (run.json particles.d / 2)."""
+    return 0.5 * float(json.loads((member / "run.json").read_text())["particles"]["d"])
+
+
+COLUMNS = ("id", "L_mm", "vn_in", "grad_p", "finite_size", "finite_size_along", "resolution")
+
+
+def finite_size_table(member: Path, radius: float | None = None) -> pd.DataFrame:
     """Per first contact: |grad p| at the centre, the finite-size part and the resolution measure, both relative."""
     contacts = member_contacts(member)
+    radius = particle_radius(member) if radius is None else radius
     n, w = sphere_quadrature()
     count = len(n)
     centres = contacts[["x", "y", "z"]].to_numpy()
@@ -136,13 +156,14 @@ def finite_size_table(member: Path, radius: float) -> pd.DataFrame:
         inner = surface_average_gradient(block_p[1 + count:], n, w, INNER * radius)
         size = np.linalg.norm(centre_grad)
         part = finite_size_part(outer, inner, radius, OUTER * radius, INNER * radius)
+        centre_from_spheres = (OUTER**2 * inner - INNER**2 * outer) / (OUTER**2 - INNER**2)
         rows.append({"id": contacts.at[i, "id"], "L_mm": contacts.at[i, "L_mm"],
                      "vn_in": abs(contacts.at[i, "vn_in"]), "grad_p": size,
                      "finite_size": np.linalg.norm(part) / size,
                      # its component along grad p: > 0 where the volume's force is the stronger
                      "finite_size_along": float(part @ centre_grad) / size**2,
-                     "resolution": np.linalg.norm(inner - centre_grad) / size})
-    return pd.DataFrame(rows)
+                     "resolution": np.linalg.norm(centre_from_spheres - centre_grad) / size})
+    return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
 def summary(table: pd.DataFrame) -> pd.DataFrame:
@@ -163,18 +184,21 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m contraction.validation.finite_size",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("members", nargs="+", type=Path, help="finished member directories (with flow/, analysis/)")
-    parser.add_argument("--radius", type=float, default=0.325e-3, help="particle radius (m; default the paper's)")
+    parser.add_argument("--radius", type=float, help="particle radius (m; default: the member's, run.json)")
     parser.add_argument("--out", type=Path, help="write the per-contact table to this CSV")
     args = parser.parse_args(argv)
-    if args.radius <= 0:
+    if args.radius is not None and args.radius <= 0:
         parser.error(f"--radius = {args.radius:g} must be > 0 (m)")
     for m in args.members:
-        if not (m / "analysis" / "impacts.csv").is_file() or not (m / "flow").is_dir():
-            parser.error(f"{m}: not a finished member (needs flow/ and analysis/impacts.csv)")
+        if not all((m / f).exists() for f in ("flow", "analysis/impacts.csv", "run.json")):
+            parser.error(f"{m}: not a finished member (needs flow/, analysis/impacts.csv and run.json)")
     table = pd.concat([finite_size_table(m, args.radius).assign(member=m.name) for m in args.members],
                       ignore_index=True)
     if args.out:
         table.to_csv(args.out, index=False)
+    if table.empty:
+        print("no first contacts with the reducing wall in these members")
+        return 0
     print(summary(table).to_string(float_format=lambda v: f"{v:.3g}"))
     return 0
 

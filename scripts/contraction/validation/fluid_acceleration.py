@@ -1,15 +1,16 @@
 """Validation of the fluid-acceleration forces (coupling.added_mass's virtualMass, coupling.pressure_gradient's
 pressureGradient) against their definitions, through couplingFoam + LIGGGHTS: one particle at rest, without drag
 and gravity, in a prescribed frozen liquid U = (0, 0, a z), p = b z (kinematic), in the liquid box
-(foam-templates/coupledBox). Both fields are linear, so the cell gradients are exact in an interior cell:
-Du/Dt = (U . grad) U = (0, 0, a^2 z) and grad p = (0, 0, b). The particle starts off its cell's centre z_c, at
+(foam-templates/coupledBox), or p = b z^2 / 2 (pressure = "quadratic"). The cell gradients (Gauss linear) of these
+fields are exact in an interior cell of the uniform box: Du/Dt = (U . grad) U = (0, 0, a^2 z), grad p = (0, 0, b)
+or (0, 0, b z). The particle starts off its cell's centre z_c, at
 z_0 = z_c + offset (a fraction of the cell); the force models read the fields as couplingProperties'
 interpolation says: cellPoint-interpolated at the particle's centre (true), exact for a linear field, or the cell's
 value (false). The force is then constant to the particle's small displacement, and its axial speed grows as
 v = A t with
 
     virtualMass:       A = C_M rho_f a^2 z / rho_i,   z = z_0 (interpolated) or z_c (the cell's value)
-    pressureGradient:  A = -rho_f b / rho_i,
+    pressureGradient:  A = -rho_f b / rho_i   or   -rho_f b z / rho_i (quadratic),
 
 rho_i = rho_p + C_M rho_f the DEM's density (Case.inertial_density).
 
@@ -32,6 +33,7 @@ from .settling import SettlingSpec, read_trajectory, template_values
 
 FORCES = ("virtualMass", "pressureGradient")
 LIQUIDS = ("strained", "accelerating")
+PRESSURES = ("linear", "quadratic")
 
 
 @dataclass(frozen=True)
@@ -40,7 +42,8 @@ class AccelerationSpec:
     liquid: str = "strained"            # strained: frozen U = (0, 0, a z), p = b z | accelerating: oneWay ramp
     acceleration: float = 100.0         # a_t of the accelerating liquid (m/s2)
     strain: float = 100.0               # a: U_z = a z (1/s)
-    pressure_slope: float = 10.0        # b: p = b z (kinematic pressure, m/s2)
+    pressure_slope: float = 10.0        # b: p = b z (m2/s2 per m) or b z^2 / 2 (per m2); kinematic
+    pressure: str = "linear"            # linear: p = b z | quadratic: p = b z^2 / 2 (strained liquid)
     added_mass: float = 0.5             # C_M (the DEM's density rho_p + C_M rho_f)
     cell: tuple[int, int, int] = (2, 2, 4)   # the particle's cell (interior) in the 4 x 4 x 8 box
     offset: float = 0.3                 # the particle's start above its cell's centre (cells)
@@ -53,6 +56,9 @@ class AccelerationSpec:
         if self.liquid not in LIQUIDS:
             raise ValueError(f"fluid acceleration: liquid = {self.liquid!r} is not known; "
                              f"allowed: {', '.join(LIQUIDS)}")
+        if self.pressure not in PRESSURES:
+            raise ValueError(f"fluid acceleration: pressure = {self.pressure!r} is not known; "
+                             f"allowed: {', '.join(PRESSURES)}")
         if not -0.5 < self.offset < 0.5:
             raise ValueError(f"fluid acceleration: offset = {self.offset!r} cells leaves the particle's cell; "
                              "allowed: (-0.5, 0.5)")
@@ -78,10 +84,11 @@ def expected_acceleration(spec: AccelerationSpec, z_c: float, z_0: float) -> flo
     if spec.liquid == "accelerating":
         share = spec.added_mass if spec.force == "virtualMass" else 1.0
         return share * s.rho_f * spec.acceleration / s.inertial_density
+    z = z_0 if spec.interpolation else z_c
     if spec.force == "virtualMass":
-        z = z_0 if spec.interpolation else z_c
         return spec.added_mass * s.rho_f * spec.strain**2 * z / s.inertial_density
-    return -s.rho_f * spec.pressure_slope / s.inertial_density
+    slope = spec.pressure_slope * (z if spec.pressure == "quadratic" else 1.0)
+    return -s.rho_f * slope / s.inertial_density
 
 
 def run_acceleration(spec: AccelerationSpec, run_dir: str | Path) -> dict[str, float]:
@@ -107,7 +114,9 @@ def run_acceleration(spec: AccelerationSpec, run_dir: str | Path) -> dict[str, f
         u = np.zeros_like(centres)
         u[:, 2] = spec.strain * centres[:, 2]
         FoamFieldFile(cfd / "0" / "U").internal_field = u
-        FoamFieldFile(cfd / "0" / "p").internal_field = spec.pressure_slope * centres[:, 2]
+        z = centres[:, 2]
+        p = spec.pressure_slope * (z**2 / 2 if spec.pressure == "quadratic" else z)
+        FoamFieldFile(cfd / "0" / "p").internal_field = p
     else:
         # the inlet's speed a_t t (a linear table over the run)
         u_file = cfd / "0" / "U"
