@@ -288,9 +288,18 @@ void Foam::cfdemCloud::computeForces
         const scalar d = 2*r_[i];
         const scalar Vp = pi*pow3(d)/6;
 
-        const vector uf = interpolate_ ? UInterp.interpolate(x_[i], c) : U[c];
+        // the centre's cellPoint weights: found once, read by every field
+        std::unique_ptr<cellPointWeight> weight;
+        if (interpolate_)
+        {
+            weight.reset(new cellPointWeight(mesh_, x_[i], c));
+        }
+        const vector uf = weight ? UInterp.interpolate(*weight) : U[c];
         const vector ur = uf - v_[i];
-        const particleState s{c, x_[i], d, Vp, uf, ur, alpha_[c], nu[c]*rhoF_};
+        const particleState s
+        {
+            c, weight.get(), d, Vp, uf, ur, alpha_[c], nu[c]*rhoF_
+        };
         scalar K = 0;
         vector f(Zero);
         for (const forceModel& model : forces_)

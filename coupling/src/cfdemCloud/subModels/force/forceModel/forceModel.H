@@ -41,6 +41,7 @@ SourceFiles
 #include "PtrList.H"
 #include "runTimeSelectionTables.H"
 #include "interpolationCellPoint.H"
+#include "cellPointWeight.H"
 
 namespace Foam
 {
@@ -49,7 +50,9 @@ namespace Foam
 struct particleState
 {
     label cell;
-    point x;           // centre [m]
+    //- The cellPoint weights of the particle's centre in its cell, computed
+    //  once by the cloud (nullptr when interpolation is off)
+    const cellPointWeight* weight;
     scalar d;          // diameter [m]
     scalar Vp;         // volume [m3]
     vector uf;         // liquid velocity at the particle [m/s]
@@ -90,8 +93,8 @@ public:
 
         vector at(const particleState& s) const
         {
-            return interpolation_.valid()
-              ? interpolation_->interpolate(s.x, s.cell)
+            return interpolation_.valid() && s.weight
+              ? interpolation_->interpolate(*s.weight)
               : field_()[s.cell];
         }
 };
