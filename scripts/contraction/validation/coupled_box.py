@@ -5,11 +5,17 @@ from __future__ import annotations
 
 import shutil
 from pathlib import Path
-from typing import Mapping
+from typing import Mapping, Sequence
 
 from ..casegen.render import FOAM_TEMPLATES, LIGGGHTS_TEMPLATES, render_tree
 from ..config.demconfig import MAX_RAYLEIGH_FRACTION
 from ..steps.foamrun import run_foam
+
+
+def require_choice(case: str, name: str, value: str, allowed: Sequence[str]) -> None:
+    """The validation specs' one check of a named choice: ``<case>: <name> = 'x' is not known; allowed: ...``."""
+    if value not in allowed:
+        raise ValueError(f"{case}: {name} = {value!r} is not known; allowed: {', '.join(allowed)}")
 
 
 def prepare_box_case(dem_input: str, values: Mapping[str, object], run_dir: str | Path, np: int = 1) -> Path:

@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -33,7 +32,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..steps.foamrun import foam_env
+from ..steps.coupled import latest_time
+from ..steps.foamrun import run_foam
 
 OUTER, INNER = 0.95, 0.5      # the two spheres' radii (particle radii)
 POLAR = 12                    # Gauss-Legendre points in polar angle (x 24 in azimuth: 288 on each sphere)
@@ -63,48 +63,28 @@ def finite_size_part(outer: np.ndarray, inner: np.ndarray, a: float, r_outer: fl
     return (np.asarray(outer) - np.asarray(inner)) * a**2 / (r_outer**2 - r_inner**2)
 
 
-def latest_time(case: Path) -> str:
-    times = [d.name for d in case.iterdir() if d.is_dir() and _is_number(d.name) and float(d.name) > 0]
-    if not times:
-        raise FileNotFoundError(f"{case}: no solved time directory")
-    return max(times, key=float)
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
-def _run(command: list[str], case: Path) -> None:
-    r = subprocess.run([*command, "-latestTime", "-case", str(case)], env=foam_env(), capture_output=True,
-                       text=True)
-    if r.returncode != 0:
-        tail = (r.stdout + r.stderr).strip().splitlines()[-12:]
-        raise RuntimeError(f"{' '.join(command)} failed on a copy of the flow:\n" + "\n".join(tail))
-
-
 def sample_flow(flow: Path, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """p and grad(p) at `points` (cellPoint), from a copy of the flow case (the member's own is not touched).
     Points outside the mesh come back as NaN. The sampler writes each found point's input index as its distance
     (cloud set, axis distance), by which the values are put back in order."""
-    time = latest_time(flow)
+    time = latest_time(flow).name
+    if float(time) <= 0:
+        raise FileNotFoundError(f"{flow}: no solved time directory")
     with tempfile.TemporaryDirectory(prefix="finite-size-") as tmp:
         case = Path(tmp) / "case"
         for part in ("constant", "system"):
             shutil.copytree(flow / part, case / part)
         (case / time).mkdir()
         shutil.copy2(flow / time / "p", case / time / "p")
-        _run(["postProcess", "-func", "grad(p)"], case)
+        run_foam("postProcess", case, ["-func", "grad(p)", "-latestTime"], log_name="postProcess.gradp")
         listed = "\n".join("(%.12g %.12g %.12g)" % tuple(q) for q in points)
         (case / "system" / "sampleSpheres").write_text(
             "FoamFile { version 2.0; format ascii; class dictionary; object sampleSpheres; }\n"
             "functions { spheres { type sets; libs (\"libsampling.so\"); interpolationScheme cellPoint;\n"
             "setFormat raw; fields (p grad(p));\n"
             f"sets ( points {{ type cloud; axis distance; points (\n{listed}\n); }} ); }} }}\n")
-        _run(["postProcess", "-dict", "system/sampleSpheres", "-fields", "(p grad(p))"], case)
+        run_foam("postProcess", case, ["-dict", "system/sampleSpheres", "-fields", "(p grad(p))", "-latestTime"],
+                 log_name="postProcess.sample")
         out = case / "postProcessing" / "spheres" / time
         p = _by_index(np.loadtxt(out / "points_p.xy", ndmin=2), len(points), 1)[:, 0]
         grad = _by_index(np.loadtxt(out / "points_grad(p).xy", ndmin=2), len(points), 3)

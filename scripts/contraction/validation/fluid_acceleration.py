@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..steps.foamrun import run_foam
-from .coupled_box import prepare_box_case
+from .coupled_box import prepare_box_case, require_choice
 from .settling import SettlingSpec, read_trajectory, template_values
 
 FORCES = ("virtualMass", "pressureGradient")
@@ -51,14 +51,8 @@ class AccelerationSpec:
     end_time: float = 1e-4
 
     def __post_init__(self) -> None:
-        if self.force not in FORCES:
-            raise ValueError(f"fluid acceleration: force = {self.force!r} is not known; allowed: {', '.join(FORCES)}")
-        if self.liquid not in LIQUIDS:
-            raise ValueError(f"fluid acceleration: liquid = {self.liquid!r} is not known; "
-                             f"allowed: {', '.join(LIQUIDS)}")
-        if self.pressure not in PRESSURES:
-            raise ValueError(f"fluid acceleration: pressure = {self.pressure!r} is not known; "
-                             f"allowed: {', '.join(PRESSURES)}")
+        for name, allowed in (("force", FORCES), ("liquid", LIQUIDS), ("pressure", PRESSURES)):
+            require_choice("fluid acceleration", name, getattr(self, name), allowed)
         if not -0.5 < self.offset < 0.5:
             raise ValueError(f"fluid acceleration: offset = {self.offset!r} cells leaves the particle's cell; "
                              "allowed: (-0.5, 0.5)")

@@ -19,7 +19,7 @@ from scipy.optimize import brentq
 from ..config.caseconfig import DDT_ALPHA_FORMS, DEPOSIT_MODELS, VOID_FRACTION_MODELS
 from ..steps.coupling_output import read_diagnostics
 from ..steps.foamrun import run_foam
-from .coupled_box import prepare_box_case
+from .coupled_box import prepare_box_case, require_choice
 from .drag_laws import DRAG_LAWS, drag_coefficient_K
 
 
@@ -48,16 +48,9 @@ class SettlingSpec:
     added_mass: float = 0.0              # C_M (coupling.added_mass)
 
     def __post_init__(self) -> None:
-        if self.drag not in DRAG_LAWS:
-            raise ValueError(f"settling: drag = {self.drag!r} is not known; allowed: {', '.join(DRAG_LAWS)}")
-        if self.deposit not in DEPOSIT_MODELS:
-            raise ValueError(f"settling: deposit = {self.deposit!r} is not known; allowed: {', '.join(DEPOSIT_MODELS)}")
-        if self.void_fraction not in VOID_FRACTION_MODELS:
-            raise ValueError(f"settling: void_fraction = {self.void_fraction!r} is not known; "
-                             f"allowed: {', '.join(VOID_FRACTION_MODELS)}")
-        if self.ddt_alpha not in DDT_ALPHA_FORMS:
-            raise ValueError(f"settling: ddt_alpha = {self.ddt_alpha!r} is not known; "
-                             f"allowed: {', '.join(DDT_ALPHA_FORMS)}")
+        for name, allowed in (("drag", DRAG_LAWS), ("deposit", DEPOSIT_MODELS),
+                              ("void_fraction", VOID_FRACTION_MODELS), ("ddt_alpha", DDT_ALPHA_FORMS)):
+            require_choice("settling", name, getattr(self, name), allowed)
         if not 0 <= self.added_mass <= 1:
             raise ValueError(f"settling: added_mass = {self.added_mass} is out of range; allowed: [0, 1]")
         if self.added_mass > 0 and self.coupling_mode == "twoWay":
