@@ -3,7 +3,10 @@ SHELL  := /bin/bash
 VENV   := .venv
 PY     := $(VENV)/bin/python
 CASE   ?= cases/contraction/case.toml
-RUN    ?= runs/demo/u2.5-crosslinked
+RUN    ?=
+# the folder of `make flow` / `make mesh`, and the member `make render` draws, when RUN is not given
+FLOW_RUN   := $(or $(RUN),runs/flow/u2.5-crosslinked)
+RENDER_RUN := $(or $(RUN),runs/demo/u2.5-crosslinked-s1)
 NP     ?= 1
 K      ?=
 SET    ?=
@@ -67,7 +70,7 @@ help:
 	@echo "make demo                  the default study: 2.5 m/s crosslinked, 3 repeats, coarse, short release; its report"
 	@echo "make paper                 the paper's study: 1.5/2.5/3.5 m/s x crosslinked/base x 10 repeats, coarse; its report"
 	@echo "make wet                   the paper's set-up with dry and with wet contacts (WET_SEEDS=3 seeds); the comparison"
-	@echo "make wet-validation        the wet-contact model against Brenner and Legendre et al. (DEM-only, ~1 min)"
+	@echo "make wet-validation        the wet-contact model against Brenner and Legendre et al. (DEM-only, ~2.5 min)"
 	@echo "make convergence           the demo's members on 4 near-wall mesh levels (ratio 1.5) x 5 seeds: runs/demo/convergence/ (~55 min)"
 	@echo "make sweep STUDY=.. [VELOCITIES=1.5,2.5 FLUIDS=crosslinked,base REPEATS=3 PRESET=coarse J=2 NP=1 SET='k=v ..']"
 	@echo "                           render and run a study into $(RUNS)/STUDY (resumes; failures do not stop it)"
@@ -161,13 +164,13 @@ convergence: setup
 		-j $(DEMO_J)
 
 render: setup
-	$(CONTRACTION) render $(RUN)
+	$(CONTRACTION) render $(RENDER_RUN)
 
 flow: setup
-	$(VENV)/bin/contraction flow $(CASE) --run-dir $(RUN) --np $(NP) $(foreach s,$(SET),--set $(s))
+	$(VENV)/bin/contraction flow $(CASE) --run-dir $(FLOW_RUN) --np $(NP) $(foreach s,$(SET),--set $(s))
 
 mesh: setup
-	$(VENV)/bin/contraction mesh $(CASE) --out $(RUN)/mesh $(foreach s,$(SET),--set $(s))
+	$(VENV)/bin/contraction mesh $(CASE) --out $(FLOW_RUN)/mesh $(foreach s,$(SET),--set $(s))
 
 clean:
 	rm -rf runs .pytest_cache

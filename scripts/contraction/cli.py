@@ -84,7 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
                                    "Brenner (1961), immersed normal impacts at St 1-1000 against the Legendre et "
                                    "al. (2006) fit for the paper's wall (e_pw 0.36) and a nearly elastic one "
                                    "(0.97), and the pair film's momentum balance; writes OUT/approach.png, "
-                                   "restitution.png, the CSVs and OUT/runs/ (about 40 s).")
+                                   "restitution.png, the CSVs and OUT/runs/ (about 2.5 min).")
     p.add_argument("--out", type=Path, required=True, help="output folder (created)")
     p = sub.add_parser("clean", help="remove what the toolkit wrote into a member directory (Allclean)",
                        description="Removes the member's outputs (flow/, DEM/, CFD/, analysis/, logs, markers, "

@@ -14,7 +14,7 @@ from ..files import atomic_write_json, atomic_write_text, read_json_dict
 #: the member pipeline's steps, in order (member.py runs them)
 STEPS = ("mesh", "flow", "dem", "coupled", "analyze")
 MEMBER_FILE = "member.toml"          # the member's case file
-RUN_FILE = "run.json"                # the resolved parameters as run (docs/run.schema.json)
+RUN_FILE = "run.json"                # the resolved parameters as run (erosion-post/src/erosion_post/data/run.schema.json)
 DONE_DIR = ".done"                   # .done/<step> markers, .done/member at the end
 MEMBER_DONE = "member"
 SWEEP_STATUS = "sweep.json"          # the member's last sweep run: status, reason, log, wall time

@@ -84,7 +84,7 @@ def _add_convergence_command(sub: argparse._SubParsersAction) -> None:
         "convergence", help="mesh convergence: the members of one configuration on several near-wall mesh levels",
         description="Run the members of CASE's configuration (its velocity and fluid, --seeds seeds) on --levels "
         "mesh levels, each with the near-wall region (mesh.wall_cell at the step, mesh.edge_cell at the inner edge, "
-        "and the excess of mesh.growth over 1) --ratio times finer than the last, level 0 being the case's own "
+        "and the excess of mesh.wall_growth over 1) --ratio times finer than the last, level 0 being the case's own "
         "mesh; then write "
         "RUNS_DIR/NAME/convergence/: levels.csv (cells, near-wall cell size, wall time, particles touching the "
         "reducing wall, mean first-contact speed, normal and tangential velocity and angle, largest crater depth, "
