@@ -31,6 +31,12 @@ def _member(tmp: Path, extra: list[str] | None = None, flow_from: Path | None = 
     run = tmp / "member"
     run.mkdir(parents=True)
     raw = apply_overrides(tomllib.loads(DEFAULT_CASE.read_text()), SHORT + (extra or []))
+    if flow_from is not None:
+        # the copied mesh and flow markers count as done only with the digest of the same inputs, the flow
+        # cache setting included
+        cache = tomllib.loads((flow_from / "member.toml").read_text()).get("run", {}).get("flow_cache")
+        if cache is not None:
+            raw.setdefault("run", {})["flow_cache"] = cache
     (run / "member.toml").write_text(tomli_w.dumps(raw))
     if flow_from is not None:
         # what the mesh and flow steps wrote (member.STEP_OUTPUTS): the flow and the DEM wall meshes
@@ -50,8 +56,11 @@ def _run(run: Path, *args: str) -> None:
 
 
 @pytest.fixture(scope="module")
-def serial(tmp_path_factory):
-    run = _member(tmp_path_factory.mktemp("serial"))
+def serial(tmp_path_factory, tiny_study):
+    # the same mesh and steady flow as the tiny study's crosslinked member: its content-keyed flow cache entry is
+    # hard-linked, not solved again (the flow tests and the tiny study solve it)
+    flows = tiny_study.study_dir / "flows"
+    run = _member(tmp_path_factory.mktemp("serial"), [f"run.flow_cache={json.dumps(str(flows))}"])
     _run(run)
     return run
 

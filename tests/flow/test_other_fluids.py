@@ -16,9 +16,11 @@ def test_power_law_fluid_pressure_gradient(tmp_path, default_case):
     require("simpleFoam")
     run_dir = tmp_path / "pl"
     # the shear-thinning solution stalls at residuals ~3e-4 near the step; the developed upstream part is
-    # reached within a few hundred iterations (0.5 % after 1500), so a short run checks it
+    # reached within a few hundred iterations (0.5 % after 1500), so a short run checks it. The downstream pipe,
+    # not checked here, is shortened to 50 mm: the upstream gradient is the same to 5 digits (+1.55 % after 300
+    # iterations with 200 mm and 50 mm), in two thirds of the time
     proc = run_contraction("flow", default_case, "--run-dir", run_dir, "--set", 'fluid.name="powerLaw"',
-                           "--set", "flow.max_iterations=300")
+                           "--set", "flow.max_iterations=300", "--set", "geometry.L2=0.05")
     assert proc.returncode == 0, proc.stderr
     s = json.loads((run_dir / "flow" / "flow-summary.json").read_text())
     K, n, U, D = 1.2, 0.6, 2.5, 0.05
@@ -34,7 +36,7 @@ def test_base_fluid_turbulent_case_runs(tmp_path, default_case):
     require("simpleFoam")
     run_dir = tmp_path / "base"
     proc = run_contraction("flow", default_case, "--run-dir", run_dir, "--set", 'fluid.name="base"',
-                           "--set", "flow.max_iterations=150")
+                           "--set", "flow.max_iterations=150", "--set", "geometry.L2=0.05")
     assert proc.returncode == 0, proc.stderr
     cfd = run_dir / "flow"
     for f in ("k", "omega", "nut"):

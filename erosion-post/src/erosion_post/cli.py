@@ -38,7 +38,8 @@ def _add_analysis_options(p: argparse.ArgumentParser) -> None:
                    help="F_m for t_e: 'pressure' P_n pi d H (default) or 'hooke' Eq. 20 E pi r_p H")
     g.add_argument("--contact-modulus", type=float, default=None, help="E of Eq. 20 with --contact-force hooke, Pa (default E_w of run.json)")
     g.add_argument("--rebound", choices=REBOUNDS, default="recorded",
-                   help="leader rebound velocity: DEM-recorded v_out (default) or the paper's polynomials")
+                   help="leader rebound velocity: the DEM-recorded state at the end of its first normal bounce "
+                        "(v_b, default) or the paper's polynomials")
     g.add_argument("--release-height", type=float, default=None, help="height of the wall region left during t_r, m (default: particle diameter)")
     g.add_argument("--snapshot-tolerance", type=float, default=None, help="max time from snapshot to impact, s (default: one snapshot interval)")
     g.add_argument("--collision-normal", choices=NORMAL_MODES, default="centreline",
@@ -79,7 +80,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     a = sub.add_parser("analyze", help="analyse run directories", description=(
         "Analyse each RUN_DIR (run.json + DEM/post/*.csv) and write RUN_DIR/analysis/: impacts.csv, "
-        "profile.csv (0 to --sample-length-mm), profile_annulus.csv, summary.json and erosion_map.vtk "
+        "contacts.csv (every wall contact with its class), profile.csv (0 to --sample-length-mm), "
+        "profile_annulus.csv, summary.json and erosion_map.vtk "
         "(with DEM/meshes/reducingWall.stl). Nothing is written unless every run succeeds."))
     a.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
     a.add_argument("--profiles", type=Path, default=None, metavar="OUT_DIR",
@@ -98,9 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--measured-velocity", type=float, default=None, help="inlet velocity of the measured profile, m/s")
     c.add_argument("--quiet", action="store_true")
 
-    f = sub.add_parser("figures", help="PNG figures like the paper's Fig. 10-18 and 20", description=(
+    f = sub.add_parser("figures", help="PNG figures like the paper's Fig. 8, 10-18 and 20", description=(
         "Make PNG equivalents of the paper's Fig. 8, 10-18 and 20 from analysed runs (grouped by fluid and "
-        "inlet velocity, mean and 95%% bootstrap interval over repeats)."))
+        "inlet velocity, mean and 95 % bootstrap interval over repeats)."))
     f.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
     f.add_argument("--out", type=Path, required=True, metavar="DIR")
     f.add_argument("--measured", type=Path, default=None, metavar="CSV", help="measured profile to overlay (L_mm,depth_um)")

@@ -1,4 +1,5 @@
-"""PNG equivalents of the paper's Fig. 10-18 and 20 from analysed runs (matplotlib, Agg).
+"""PNG equivalents of the paper's Fig. 8, 10-18 and 20 (and the contact classes) from analysed runs
+(matplotlib, Agg).
 
 Every profile figure shows, for each group of repeats (fluid, inlet velocity), the per-bin mean
 over the repeats with its 95 % bootstrap percentile band (profiles.bootstrap_interval: it stays

@@ -22,8 +22,8 @@ the normal direction) and L_y = (v_jy - v_iy') t_r (catching up along the line f
 wall plane). With h = d, L_z - d = v_jz t_r: the normal critical distance is what j travels during
 the release. Ill-defined cases: a closing speed <= 0 (j never catches up in that direction)
 closes no gap, so that term of Eq. 25 is 0; each bracket (L - d) of Eq. 25 is taken as max(L - d, 0)
-(Eq. 25 assumes L >> d); i without a normal rebound (v_iz' <= 0) stays in the wall region:
-t_r = inf and L_p = inf whenever j approaches, so the pair is clustered.
+(Eq. 25 assumes L >> d); i without a normal rebound has no release time (t_r NaN): it holds its place for its contact
+(t_off - t_on), and L_pr is the gap j closes during that stay.
 """
 
 from __future__ import annotations

@@ -32,7 +32,6 @@ from typing import Sequence
 
 import numpy as np
 
-from ..casegen.inlet_profile import axial_profile
 from ..casegen.render import LIGGGHTS_TEMPLATES, ROOT, render_tree
 from ..casegen.wall_stl import write_wall_stls
 from ..config.caseconfig import Case, CaseError, Fluid, Geometry
@@ -47,7 +46,6 @@ from .flowcase import software_versions
 from .foamrun import FoamError, mpirun_prefix
 from .rundir import RUN_FILE, update_run
 from .rundir import member_name as rundir_member_name
-from .vtk_series import finish_vtk
 
 #: LIGGGHTS material types: the walls are type 1, so that the smallest type in use is always 1 (LIGGGHTS stops
 #: at its next init, e.g. a restart write, when no particle of type 1 is left: "Atom types must start from 1")
@@ -86,6 +84,9 @@ def layer_planes(spec: DemSpec, geometry: Geometry) -> dict[str, float]:
 
 
 def _liquid_speed(fluid: Fluid, geometry: Geometry, U: float, r: float) -> float:
+    # imported where used, as finish_vtk below: with foamlib and pandas they are most of the CLI's start-up time,
+    # which every command (contraction check, a refused input) would otherwise pay
+    from ..casegen.inlet_profile import axial_profile
     return float(axial_profile(fluid, np.array([r]), geometry.D1 / 2, U)[0])
 
 
@@ -455,6 +456,7 @@ def run_dem_case(case: Case, run_dir: Path, np_: int | None = None,
     counts = {name: max(0, len((post / f"{name}.csv").read_text().splitlines()) - 1)
               for name in ("impacts", "collisions", "snapshots") if (post / f"{name}.csv").is_file()}
     summary |= {"particles": len(released), "rows": counts}
+    from .vtk_series import finish_vtk
     finish_vtk(run_dir / "DEM", case.dem.dem.dt)
     atomic_write_json(run_dir / "DEM" / "dem-summary.json", summary)
     return summary
