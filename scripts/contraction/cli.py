@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import signal
 import sys
 from pathlib import Path
 
@@ -99,6 +101,11 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return _command(args)
+    except BrokenPipeError:
+        # the reader of the output went away (`contraction check CASE | head`): stop quietly, as a shell tool
+        # killed by SIGPIPE does; the output nobody reads any more goes to /dev/null, not into an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
     except OSError as exc:
         # a folder or file the command cannot create, read or write (permissions, an immutable or read-only
         # folder, a full disk): one line naming it; the step that met it has written nothing it could not finish

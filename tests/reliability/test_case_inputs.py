@@ -3,6 +3,8 @@ nothing written (the runs directory of the attempt stays empty)."""
 
 from __future__ import annotations
 
+import os
+import subprocess
 import sys
 
 import pytest
@@ -82,3 +84,17 @@ def test_path_with_a_space_is_refused_up_front(tmp_path, command):
     one_line_error(run(_contraction(*args), cwd=tmp_path, timeout=60), "has white space in its path",
                    "OpenFOAM cannot use")
     assert snapshot(tmp_path) == before
+
+
+def test_output_into_a_closed_pipe_ends_quietly():
+    """`contraction check CASE | head -1`: the reader has gone before the output is written; the command stops
+    with SIGPIPE's status (141) and no error line (not an 'error: Broken pipe' about a file it could not write)."""
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        proc = subprocess.run(_contraction("check", SHIPPED_CASE), stdout=write_end, stderr=subprocess.PIPE,
+                              text=True, cwd=ROOT, stdin=subprocess.DEVNULL, timeout=60)
+    finally:
+        os.close(write_end)
+    assert proc.returncode == 141, proc.stderr
+    assert proc.stderr == ""
