@@ -20,6 +20,7 @@ import json
 import os
 import signal
 import sys
+import threading
 from pathlib import Path
 
 from .casegen.render import TemplateError
@@ -97,10 +98,28 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill``, ``timeout``, a stopped sweep), handled like Ctrl-C instead of the default sudden death,
+    which would leave the running solver orphaned and run.json saying 'running'."""
+
+
+def _on_sigterm(signum, frame) -> None:
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    in_main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     try:
         return _command(args)
+    except KeyboardInterrupt as exc:
+        # Ctrl-C or SIGTERM: the running OpenFOAM / LIGGGHTS process is stopped with it (subprocess.run kills its
+        # child) and the step is marked failed in run.json (member.run_step); the next run does it again
+        sig = signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT
+        print(f"contraction: interrupted ({sig.name}): the running step did not finish and is not marked done",
+              file=sys.stderr)
+        return 128 + sig
     except BrokenPipeError:
         # the reader of the output went away (`contraction check CASE | head`): stop quietly, as a shell tool
         # killed by SIGPIPE does; the output nobody reads any more goes to /dev/null, not into an error
@@ -113,6 +132,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"contraction: error: {where}{exc.strerror or exc} (the command could not create, read or write it)",
               file=sys.stderr)
         return 1
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 def _command(args) -> int:

@@ -19,6 +19,8 @@ MSH 2.2 ASCII for gmshToFoam.
 from __future__ import annotations
 
 import math
+import signal
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -149,13 +151,31 @@ def _write_msh(msh_path: str | Path) -> None:
     gmsh.write(str(msh_path))
 
 
+def _signal_handlers() -> dict[int, object]:
+    """Python's SIGINT and SIGTERM handlers (only the main thread can set them, and only it needs them)."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    return {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+
+
+def _restore_signal_handlers(handlers: dict[int, object]) -> None:
+    for sig, handler in handlers.items():
+        if handler is not None:
+            signal.signal(sig, handler)
+
+
 def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, *, verbose: bool = False) -> dict:
     """Mesh the contraction and write it as MSH 2.2 ASCII. Returns cell and node counts."""
     import gmsh
 
     R1, R2 = geometry.D1 / 2, geometry.D2 / 2
     sizing = spec.sizing
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    # gmsh installs its own SIGINT / SIGTERM handlers and does not restore Python's at finalize (its Python API's
+    # interruptible mode sets SIGINT to the default action and restores a handler it never kept): a later Ctrl-C
+    # or kill then ended the process at once, leaving the running solver orphaned and run.json saying "running".
+    # Keep Python's handlers and put them back.
+    handlers = _signal_handlers()
+    gmsh.initialize(["-noenv"], readConfigFiles=False, interruptible=False)
     try:
         gmsh.option.setNumber("General.Terminal", 1 if verbose else 0)
         gmsh.model.add("contraction")
@@ -192,6 +212,7 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
         node_tags, _, _ = mesh.getNodes()
     finally:
         gmsh.finalize()
+        _restore_signal_handlers(handlers)
     hexes = sum(v for k, v in counts.items() if k.lower().startswith("hexahedron"))
     total = sum(counts.values())
     if hexes != total:

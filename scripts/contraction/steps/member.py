@@ -175,6 +175,12 @@ def run_step(step: str, case: Case, run_dir: Path) -> dict:
         fh.write(f"# step {step} of member {run_dir.name}\n")
         try:
             result = STEP_FUNCTIONS[step](case, run_dir)
+        except KeyboardInterrupt:
+            # Ctrl-C or SIGTERM (cli.Terminated): the child process is gone; the record says the step failed
+            fh.write(f"# step {step} interrupted\n")
+            if (run_dir / RUN_FILE).is_file():
+                update_run(run_dir, {"status": f"{step}-failed", "failure": "interrupted"})
+            raise
         except Exception as exc:  # noqa: BLE001 - every failure of a step is reported the same way
             fh.write(traceback.format_exc())
             reason = " ".join(str(exc).split()) or type(exc).__name__

@@ -16,6 +16,7 @@ from pathlib import Path
 import meshio
 import numpy as np
 import pandas as pd
+from erosion_post.wall_loss import read_wall_mesh
 
 from ..casegen.mesh import WALLS
 from ..files import atomic_path
@@ -90,12 +91,12 @@ def write_walls(meshes_dir: Path, vtk_dir: Path) -> Path:
     points, cells, wall = [], [], []
     offset = 0
     for k, name in enumerate(WALLS):
-        stl = meshio.read(Path(meshes_dir) / f"{name}.stl")
-        tri = stl.cells_dict["triangle"]
-        points.append(stl.points)
+        # erosion-post's STL reader: meshio's binary test warns (harmlessly) on every ASCII STL, which it silences
+        pts, tri = read_wall_mesh(str(Path(meshes_dir) / f"{name}.stl"))
+        points.append(pts)
         cells.append(tri + offset)
         wall.append(np.full(len(tri), k, dtype=np.int64))
-        offset += len(stl.points)
+        offset += len(pts)
     mesh = meshio.Mesh(np.vstack(points), [("triangle", np.vstack(cells))],
                        cell_data={"wall": [np.concatenate(wall)]})
     out = Path(vtk_dir) / "walls.vtu"

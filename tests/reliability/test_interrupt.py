@@ -1,0 +1,69 @@
+"""Ctrl-C (SIGINT to the whole process group) and SIGTERM (``kill PID``, ``timeout``) during a real steady flow:
+one line, the signal's exit status, the solver stopped with the command (no simpleFoam left running in the run
+directory) and run.json saying the step failed, not that it is running."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from ..conftest import DEFAULT_CASE, ROOT, require
+
+pytestmark = pytest.mark.openfoam
+
+
+def _solvers_in(run_dir: Path) -> list[int]:
+    """Live processes whose working directory is inside run_dir (simpleFoam runs in run_dir/flow)."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            cwd = os.readlink(proc / "cwd")
+            state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if state != "Z" and cwd.startswith(str(run_dir)):
+            found.append(int(proc.name))
+    return found
+
+
+def _default_sigint() -> None:
+    # what an interactive shell gives a foreground command (a background job of a script ignores SIGINT)
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.mark.parametrize("sig, group", [(signal.SIGINT, True), (signal.SIGTERM, False)], ids=["ctrl-c", "kill"])
+def test_interrupted_flow_stops_the_solver_and_says_so(tmp_path, sig, group):
+    require("simpleFoam", "gmshToFoam")
+    run_dir = tmp_path / "member"
+    proc = subprocess.Popen([sys.executable, "-m", "contraction.cli", "flow", str(DEFAULT_CASE), "--run-dir",
+                             str(run_dir)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            stdin=subprocess.DEVNULL, start_new_session=True, preexec_fn=_default_sigint)
+    log = run_dir / "flow" / "log.simpleFoam"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None and "Time = 3\n" not in (
+            log.read_text() if log.is_file() else ""):
+        time.sleep(0.1)
+    assert proc.poll() is None, "the flow ended before it could be interrupted: " + proc.stderr.read()
+    assert _solvers_in(run_dir), "no solver running in the run directory"
+    if group:
+        os.killpg(proc.pid, sig)
+    else:
+        os.kill(proc.pid, sig)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + sig, err
+    assert err.strip().splitlines() == [f"contraction: interrupted ({sig.name}): the running step did not finish "
+                                        "and is not marked done"]
+    time.sleep(0.5)
+    assert not _solvers_in(run_dir), "the solver outlived the interrupted command"
+    record = json.loads((run_dir / "run.json").read_text())
+    assert record["status"] == "flow-failed" and record["failure"]
+    assert not (run_dir / "flow" / "flow-summary.json").exists()
