@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import meshio
 import numpy as np
@@ -17,7 +18,10 @@ def stls(tmp_path_factory, default_case):
     case = load_case(default_case)
     out = tmp_path_factory.mktemp("stl")
     counts = write_wall_stls(case.geometry, case.stl, out)
-    meshes = {name: meshio.read(out / f"{name}.stl") for name in counts}
+    with warnings.catch_warnings():
+        # meshio's binary-STL test multiplies the ASCII header's bytes read as a triangle count: a harmless overflow
+        warnings.filterwarnings("ignore", message="overflow encountered", category=RuntimeWarning)
+        meshes = {name: meshio.read(out / f"{name}.stl") for name in counts}
     return case, counts, meshes
 
 

@@ -40,13 +40,16 @@ def _default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
-@pytest.mark.parametrize("sig, group", [(signal.SIGINT, True), (signal.SIGTERM, False)], ids=["ctrl-c", "kill"])
-def test_interrupted_flow_stops_the_solver_and_says_so(tmp_path, sig, group):
-    require("simpleFoam", "gmshToFoam")
+@pytest.mark.parametrize("sig, group, np_", [(signal.SIGINT, True, 1), (signal.SIGTERM, False, 1),
+                                             (signal.SIGTERM, False, 2)], ids=["ctrl-c", "kill", "kill-2-ranks"])
+def test_interrupted_flow_stops_the_solver_and_says_so(tmp_path, sig, group, np_):
+    """With 2 ranks only the command gets the signal (``kill PID``): mpirun and its ranks must stop with it."""
+    require("simpleFoam", "gmshToFoam", "mpirun")
     run_dir = tmp_path / "member"
     proc = subprocess.Popen([sys.executable, "-m", "contraction.cli", "flow", str(DEFAULT_CASE), "--run-dir",
-                             str(run_dir)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            stdin=subprocess.DEVNULL, start_new_session=True, preexec_fn=_default_sigint)
+                             str(run_dir), "--np", str(np_)], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, stdin=subprocess.DEVNULL, start_new_session=True,
+                            preexec_fn=_default_sigint)
     log = run_dir / "flow" / "log.simpleFoam"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and proc.poll() is None and "Time = 3\n" not in (
@@ -62,7 +65,9 @@ def test_interrupted_flow_stops_the_solver_and_says_so(tmp_path, sig, group):
     assert proc.returncode == 128 + sig, err
     assert err.strip().splitlines() == [f"contraction: interrupted ({sig.name}): the running step did not finish "
                                         "and is not marked done"]
-    time.sleep(0.5)
+    deadline = time.monotonic() + 15
+    while _solvers_in(run_dir) and time.monotonic() < deadline:
+        time.sleep(0.2)
     assert not _solvers_in(run_dir), "the solver outlived the interrupted command"
     record = json.loads((run_dir / "run.json").read_text())
     assert record["status"] == "flow-failed" and record["failure"]
