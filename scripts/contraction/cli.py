@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import select
 import signal
 import sys
 import threading
@@ -107,20 +108,45 @@ def _on_sigterm(signum, frame) -> None:
     raise Terminated()
 
 
+def _stdout_reader_gone() -> bool:
+    """Whether standard output is a pipe whose reader has closed it (poll reports an error on its write end)."""
+    try:
+        poller = select.poll()
+        poller.register(sys.stdout.fileno(), select.POLLOUT)
+        return any(events & select.POLLERR for _, events in poller.poll(0))
+    except (OSError, ValueError):
+        return False
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The command line; with ``argv`` None (the process's own arguments) an interrupted command ends by its
+    signal, as shell loops and schedulers expect of a tool stopped with Ctrl-C or SIGTERM; given ``argv`` it
+    returns 128 + the signal instead."""
     args = build_parser().parse_args(argv)
     in_main = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
+    previous = signal.getsignal(signal.SIGTERM) if in_main else None
+    if in_main and previous is not signal.SIG_IGN:      # a parent that ignores SIGTERM keeps it ignored
+        signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        return _command(args)
+        rc = _command(args)
+        sys.stdout.flush()          # a closed pipe shows here, inside the handlers, not at the interpreter's exit
+        return rc
     except KeyboardInterrupt as exc:
-        # Ctrl-C or SIGTERM: the running OpenFOAM / LIGGGHTS process is stopped with it (subprocess.run kills its
-        # child) and the step is marked failed in run.json (member.run_step); the next run does it again
+        # Ctrl-C or SIGTERM: the running OpenFOAM / LIGGGHTS process is stopped with it (steps.foamrun) and a
+        # member's step is marked failed in run.json; the next run does it again
         sig = signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT
-        print(f"contraction: interrupted ({sig.name}): the running step did not finish and is not marked done",
+        print(f"contraction: interrupted ({sig.name}): stopped; a step that was running is not marked done",
               file=sys.stderr)
+        if argv is None and in_main:
+            sys.stderr.flush()
+            signal.signal(sig, signal.SIG_DFL)
+            os.kill(os.getpid(), sig)
         return 128 + sig
-    except BrokenPipeError:
+    except BrokenPipeError as exc:
+        if not _stdout_reader_gone():
+            print(f"contraction: error: {exc.strerror or exc} (a pipe the command writes to was closed)",
+                  file=sys.stderr)
+            return 1
         # the reader of the output went away (`contraction check CASE | head`): stop quietly, as a shell tool
         # killed by SIGPIPE does; the output nobody reads any more goes to /dev/null, not into an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
@@ -133,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 1
     finally:
-        if previous is not None:
+        if in_main and previous is not None and previous is not signal.SIG_IGN:
             signal.signal(signal.SIGTERM, previous)
 
 
@@ -206,8 +232,13 @@ def _command(args) -> int:
                   f"Pa/m ({100 * s['dpdz_upstream_error']:+.2f} % vs theory); summary: "
                   f"{args.run_dir / 'flow/flow-summary.json'}")
         elif args.command == "dem":
+            from erosion_post.errors import InputError
+
             from .steps.dem import run_dem_case
-            s = run_dem_case(case, args.run_dir)
+            try:
+                s = run_dem_case(case, args.run_dir)
+            except InputError as exc:          # a wall STL the particle VTK cannot read (steps.vtk_series)
+                raise DemError(str(exc)) from None
             print(f"dem: {s['particles']} particles, {s['steps']} steps on {s['np']} rank(s), "
                   f"{s['wall_time_s']:.1f} s; rows {s['rows']}; tables: {args.run_dir / 'DEM/post'}")
     except (CaseError, TemplateError, FoamError, FileExistsError, DemError) as exc:

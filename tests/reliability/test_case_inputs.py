@@ -91,9 +91,11 @@ def test_output_into_a_closed_pipe_ends_quietly():
     with SIGPIPE's status (141) and no error line (not an 'error: Broken pipe' about a file it could not write)."""
     read_end, write_end = os.pipe()
     os.close(read_end)
+    # buffered, as a user's shell has it: the output then reaches the pipe only when it is flushed
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
     try:
         proc = subprocess.run(_contraction("check", SHIPPED_CASE), stdout=write_end, stderr=subprocess.PIPE,
-                              text=True, cwd=ROOT, stdin=subprocess.DEVNULL, timeout=60)
+                              text=True, cwd=ROOT, stdin=subprocess.DEVNULL, timeout=60, env=env)
     finally:
         os.close(write_end)
     assert proc.returncode == 141, proc.stderr

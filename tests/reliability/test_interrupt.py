@@ -1,6 +1,7 @@
 """Ctrl-C (SIGINT to the whole process group) and SIGTERM (``kill PID``, ``timeout``) during a real steady flow:
-one line, the signal's exit status, the solver stopped with the command (no simpleFoam left running in the run
-directory) and run.json saying the step failed, not that it is running."""
+one line, the command ended by that signal (as a shell loop or a scheduler expects), the solver stopped with
+the command (no simpleFoam left running in the run directory) and run.json saying the step failed (interrupted),
+not that it is running."""
 
 from __future__ import annotations
 
@@ -51,24 +52,51 @@ def test_interrupted_flow_stops_the_solver_and_says_so(tmp_path, sig, group, np_
                             stderr=subprocess.PIPE, text=True, stdin=subprocess.DEVNULL, start_new_session=True,
                             preexec_fn=_default_sigint)
     log = run_dir / "flow" / "log.simpleFoam"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and proc.poll() is None and "Time = 3\n" not in (
-            log.read_text() if log.is_file() else ""):
-        time.sleep(0.1)
-    assert proc.poll() is None, "the flow ended before it could be interrupted: " + proc.stderr.read()
-    assert _solvers_in(run_dir), "no solver running in the run directory"
-    if group:
-        os.killpg(proc.pid, sig)
-    else:
-        os.kill(proc.pid, sig)
-    out, err = proc.communicate(timeout=60)
-    assert proc.returncode == 128 + sig, err
-    assert err.strip().splitlines() == [f"contraction: interrupted ({sig.name}): the running step did not finish "
-                                        "and is not marked done"]
-    deadline = time.monotonic() + 15
-    while _solvers_in(run_dir) and time.monotonic() < deadline:
-        time.sleep(0.2)
-    assert not _solvers_in(run_dir), "the solver outlived the interrupted command"
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None and "Time = 3\n" not in (
+                log.read_text() if log.is_file() else ""):
+            time.sleep(0.1)
+        assert proc.poll() is None, "the flow ended before it could be interrupted: " + proc.stderr.read()
+        assert _solvers_in(run_dir), "no solver running in the run directory"
+        if group:
+            os.killpg(proc.pid, sig)
+        else:
+            os.kill(proc.pid, sig)
+        out, err = proc.communicate(timeout=60)
+        assert proc.returncode == -sig, err
+        assert err.strip().splitlines() == [f"contraction: interrupted ({sig.name}): stopped; a step that was "
+                                            "running is not marked done"]
+        deadline = time.monotonic() + 15
+        while _solvers_in(run_dir) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert not _solvers_in(run_dir), "the solver outlived the interrupted command"
+    finally:                         # whatever failed above: nothing of this test is left running
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        for pid in _solvers_in(run_dir):
+            os.kill(pid, signal.SIGKILL)
     record = json.loads((run_dir / "run.json").read_text())
-    assert record["status"] == "flow-failed" and record["failure"]
+    assert record["status"] == "flow-failed" and record["failure"] == "interrupted"
     assert not (run_dir / "flow" / "flow-summary.json").exists()
+
+
+def test_interrupted_meshing_is_not_a_sudden_death(tmp_path):
+    """SIGTERM while gmsh meshes (gmsh.initialize resets SIGTERM's action in the C library, out of Python's sight,
+    and a handler's exception inside a gmsh call becomes a ctypes.ArgumentError): the signal takes effect when
+    gmsh returns, and the command ends by it with its one line; before, it vanished without a word, or printed a
+    traceback."""
+    proc = subprocess.Popen([sys.executable, "-m", "contraction.cli", "mesh", str(DEFAULT_CASE), "--out",
+                             str(tmp_path / "mesh"), "--set", "mesh.preset=medium"], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, stdin=subprocess.DEVNULL, start_new_session=True)
+    try:
+        time.sleep(3.0)                     # start-up ~0.6 s, then gmsh meshes the medium preset for ~10 s
+        assert proc.poll() is None, "the meshing ended before it could be interrupted"
+        os.kill(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == -signal.SIGTERM, err
+    assert err.strip().splitlines() == ["contraction: interrupted (SIGTERM): stopped; a step that was running is "
+                                        "not marked done"], err

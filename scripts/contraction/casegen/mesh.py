@@ -19,8 +19,11 @@ MSH 2.2 ASCII for gmshToFoam.
 from __future__ import annotations
 
 import math
+import os
 import signal
 import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -151,17 +154,45 @@ def _write_msh(msh_path: str | Path) -> None:
     gmsh.write(str(msh_path))
 
 
-def _signal_handlers() -> dict[int, object]:
-    """Python's SIGINT and SIGTERM handlers (only the main thread can set them, and only it needs them)."""
-    if threading.current_thread() is not threading.main_thread():
-        return {}
-    return {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+@contextmanager
+def _signals_deferred() -> Iterator[Callable[[], None]]:
+    """Hold Ctrl-C and SIGTERM while gmsh works and act on them when it has finished; yields ``hold``, which
+    installs the holding handlers again (after gmsh.initialize, which resets SIGTERM's action).
 
+    gmsh.initialize resets SIGTERM to its default action in the C library (out of Python's sight) and finalize
+    does not restore it: a later kill ended the process at once, leaving the running solver orphaned and run.json
+    saying "running". And an exception a handler raises while ctypes converts the arguments of a gmsh call comes
+    out as a ctypes.ArgumentError, not as the interrupt. So while gmsh runs the two signals are only recorded;
+    afterwards the original handlers are restored and called for a recorded signal, so the interrupt happens in
+    Python, when gmsh returns (the shipped presets mesh in under a minute)."""
+    if threading.current_thread() is not threading.main_thread():   # only the main thread has signal handlers
+        yield lambda: None
+        return
+    sigs = (signal.SIGINT, signal.SIGTERM)
+    original = {s: signal.getsignal(s) for s in sigs}
+    seen: list[int] = []
 
-def _restore_signal_handlers(handlers: dict[int, object]) -> None:
-    for sig, handler in handlers.items():
-        if handler is not None:
-            signal.signal(sig, handler)
+    def record(signum, frame) -> None:
+        seen.append(signum)
+
+    def hold() -> None:
+        for s in sigs:
+            if original[s] is not None and original[s] is not signal.SIG_IGN:
+                signal.signal(s, record)
+
+    hold()
+    try:
+        yield hold
+    finally:
+        for s in sigs:
+            if original[s] is not None:
+                signal.signal(s, original[s])
+        if seen:
+            handler = original[seen[0]]
+            if callable(handler):
+                handler(seen[0], None)
+            elif handler == signal.SIG_DFL:
+                os.kill(os.getpid(), seen[0])
 
 
 def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, *, verbose: bool = False) -> dict:
@@ -170,49 +201,46 @@ def build_contraction(geometry: Geometry, spec: MeshSpec, msh_path: str | Path, 
 
     R1, R2 = geometry.D1 / 2, geometry.D2 / 2
     sizing = spec.sizing
-    # gmsh installs its own SIGINT / SIGTERM handlers and does not restore Python's at finalize (its Python API's
-    # interruptible mode sets SIGINT to the default action and restores a handler it never kept): a later Ctrl-C
-    # or kill then ended the process at once, leaving the running solver orphaned and run.json saying "running".
-    # Keep Python's handlers and put them back.
-    handlers = _signal_handlers()
-    gmsh.initialize(["-noenv"], readConfigFiles=False, interruptible=False)
-    try:
-        gmsh.option.setNumber("General.Terminal", 1 if verbose else 0)
-        gmsh.model.add("contraction")
-        geo = gmsh.model.geo
-        core_surf, inner, outer = _cross_section(geo, geometry, sizing)
+    with _signals_deferred() as hold:
+        gmsh.initialize(["-noenv"], readConfigFiles=False, interruptible=False)
+        hold()                              # initialize reset SIGTERM's action in the C library
+        try:
+            gmsh.option.setNumber("General.Terminal", 1 if verbose else 0)
+            gmsh.model.add("contraction")
+            geo = gmsh.model.geo
+            core_surf, inner, outer = _cross_section(geo, geometry, sizing)
 
-        # upstream pipe: all nine blocks, cells shrinking towards the step
-        base = [(2, core_surf)] + [(2, t) for t in inner] + [(2, t) for t in outer]
-        tops_up, vols_up, lateral_up = _extrude(geo, base, geometry.L1, cumulative(sizing.axial_upstream(geometry.L1)))
-        # downstream pipe: the five inner blocks, cells growing from the step
-        tops_down, vols_down, lateral_down = _extrude(geo, [(2, t) for t in tops_up[0:5]], geometry.L2,
-                                                      cumulative(sizing.axial_downstream(geometry.L2)))
-        geo.synchronize()
-        groups = {
-            "inlet": [b[1] for b in base],
-            "outlet": tops_down,
-            "upstreamWall": [lateral_up[5 + k][2] for k in range(4)],       # from -arc1[k]
-            "reducingWall": tops_up[5:9],
-            "downstreamWall": [lateral_down[1 + k][2] for k in range(4)],   # from -arc2[k]
-        }
-        for name in PATCHES:
-            gmsh.model.addPhysicalGroup(2, groups[name], name=name)
-        gmsh.model.addPhysicalGroup(3, vols_up + vols_down, name="fluid")
+            # upstream pipe: all nine blocks, cells shrinking towards the step
+            base = [(2, core_surf)] + [(2, t) for t in inner] + [(2, t) for t in outer]
+            tops_up, vols_up, lateral_up = _extrude(geo, base, geometry.L1,
+                                                    cumulative(sizing.axial_upstream(geometry.L1)))
+            # downstream pipe: the five inner blocks, cells growing from the step
+            tops_down, vols_down, lateral_down = _extrude(geo, [(2, t) for t in tops_up[0:5]], geometry.L2,
+                                                          cumulative(sizing.axial_downstream(geometry.L2)))
+            geo.synchronize()
+            groups = {
+                "inlet": [b[1] for b in base],
+                "outlet": tops_down,
+                "upstreamWall": [lateral_up[5 + k][2] for k in range(4)],       # from -arc1[k]
+                "reducingWall": tops_up[5:9],
+                "downstreamWall": [lateral_down[1 + k][2] for k in range(4)],   # from -arc2[k]
+            }
+            for name in PATCHES:
+                gmsh.model.addPhysicalGroup(2, groups[name], name=name)
+            gmsh.model.addPhysicalGroup(3, vols_up + vols_down, name="fluid")
 
-        mesh = gmsh.model.mesh
-        mesh.generate(3)
-        annulus_r, inner_r = sizing.radial_annulus(geometry.D1, geometry.D2), sizing.radial_inner(geometry.D2)
-        _move_annulus_rings(R2, R1, geometry.L1, R2 + np.concatenate([[0.0], np.cumsum(annulus_r)]))
-        _move_inner_rings(R2, sizing.core_fraction * R2, sizing.n_theta,
-                          np.concatenate([[0.0], np.cumsum(inner_r)]) / inner_r.sum())
-        _write_msh(msh_path)
-        types, tags, _ = mesh.getElements(3)
-        counts = {gmsh.model.mesh.getElementProperties(t)[0]: len(tg) for t, tg in zip(types, tags)}
-        node_tags, _, _ = mesh.getNodes()
-    finally:
-        gmsh.finalize()
-        _restore_signal_handlers(handlers)
+            mesh = gmsh.model.mesh
+            mesh.generate(3)
+            annulus_r, inner_r = sizing.radial_annulus(geometry.D1, geometry.D2), sizing.radial_inner(geometry.D2)
+            _move_annulus_rings(R2, R1, geometry.L1, R2 + np.concatenate([[0.0], np.cumsum(annulus_r)]))
+            _move_inner_rings(R2, sizing.core_fraction * R2, sizing.n_theta,
+                              np.concatenate([[0.0], np.cumsum(inner_r)]) / inner_r.sum())
+            _write_msh(msh_path)
+            types, tags, _ = mesh.getElements(3)
+            counts = {gmsh.model.mesh.getElementProperties(t)[0]: len(tg) for t, tg in zip(types, tags)}
+            node_tags, _, _ = mesh.getNodes()
+        finally:
+            gmsh.finalize()
     hexes = sum(v for k, v in counts.items() if k.lower().startswith("hexahedron"))
     total = sum(counts.values())
     if hexes != total:

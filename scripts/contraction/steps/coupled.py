@@ -234,9 +234,12 @@ def run_file_coupled(case: Case, run_dir: Path) -> None:
         except BaseException:
             (exchange / "stop").touch()
             try:
-                driver.wait(timeout=30)
+                driver.wait(timeout=10)
             except subprocess.TimeoutExpired:
-                os.killpg(driver.pid, signal.SIGKILL)
+                pass
+            finally:            # also when a second Ctrl-C or SIGTERM ends the wait: no demDriver left running
+                if driver.poll() is None:
+                    os.killpg(driver.pid, signal.SIGKILL)
             raise
     if rc != 0:
         raise FoamError(f"demDriver (twoWayFiles) failed with exit {rc}, see {dem / 'log.demDriver'}")

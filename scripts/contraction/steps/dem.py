@@ -43,7 +43,7 @@ from ..config.demconfig import (
 )
 from ..files import atomic_path, atomic_write_json, read_json_dict
 from .flowcase import software_versions
-from .foamrun import FoamError, mpirun_prefix
+from .foamrun import FoamError, mpirun_prefix, stop_process
 from .rundir import RUN_FILE, update_run
 from .rundir import member_name as rundir_member_name
 
@@ -432,13 +432,18 @@ def run_driver(dem_dir: Path, n_steps: int, np_: int = 1, write_every: int | Non
     if write_every:
         cmd += ["-writeEvery", str(write_every)]
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=dem_dir, capture_output=True, text=True, timeout=timeout,
-                          stdin=subprocess.DEVNULL)
+    proc = subprocess.Popen(cmd, cwd=dem_dir, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            stdin=subprocess.DEVNULL)
+    try:
+        stdout, stderr = proc.communicate(timeout=timeout)
+    except BaseException:           # Ctrl-C, SIGTERM, the timeout: the driver (and mpirun's ranks) stop too
+        stop_process(proc)
+        raise
     wall = time.perf_counter() - t0
-    (dem_dir / "log.demDriver").write_text(proc.stdout + proc.stderr)
+    (dem_dir / "log.demDriver").write_text(stdout + stderr)
     if proc.returncode != 0:
         reason = liggghts_error(dem_dir) or next(
-            (ln for ln in proc.stderr.splitlines() if ln.startswith("demDriver: error")), None) or \
+            (ln for ln in stderr.splitlines() if ln.startswith("demDriver: error")), None) or \
             f"exit status {proc.returncode}, see {dem_dir / 'log.demDriver'}"
         raise DemError(f"DEM run in {dem_dir} failed: {reason}")
     return {"np": np_, "steps": n_steps, "wall_time_s": wall}

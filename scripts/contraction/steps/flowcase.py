@@ -154,7 +154,8 @@ def _status_on_failure(run_dir: Path, step: str) -> Iterator[None]:
     try:
         yield
     except BaseException as exc:
-        reason = " ".join(str(exc).split()) or type(exc).__name__
+        reason = "interrupted" if isinstance(exc, KeyboardInterrupt) else (" ".join(str(exc).split())
+                                                                           or type(exc).__name__)
         update_run(run_dir, {"status": f"{step}-failed", "failure": reason})
         raise
 

@@ -90,6 +90,19 @@ def _last_error(log: Path) -> str:
     return tail[0][:300]
 
 
+def stop_process(proc: subprocess.Popen, grace_s: float = 10.0) -> None:
+    """Stop a solver the command is leaving (Ctrl-C, SIGTERM): SIGTERM first, which mpirun passes on to its
+    ranks (a SIGKILL would leave them running without it), then SIGKILL if it has not ended within grace_s."""
+    if proc.poll() is not None:
+        return
+    proc.terminate()
+    try:
+        proc.wait(timeout=grace_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
 def run_foam(app: str, case: Path, args: Sequence[str] = (), *, np: int = 1, log_name: str | None = None,
              check: bool = True, cwd: Path | None = None) -> Path:
     """Run ``app`` in ``case`` (in parallel with ``-parallel`` when np > 1); output to ``case/log.<name>``.
@@ -106,8 +119,13 @@ def run_foam(app: str, case: Path, args: Sequence[str] = (), *, np: int = 1, log
         cmd = mpirun_prefix(np) + cmd + ["-parallel"]
     log = case / f"log.{log_name or app}"
     with open(log, "w") as fh:
-        proc = subprocess.run(cmd, cwd=cwd or case, env=foam_env(), stdout=fh, stderr=subprocess.STDOUT,
-                              stdin=subprocess.DEVNULL)
+        proc = subprocess.Popen(cmd, cwd=cwd or case, env=foam_env(), stdout=fh, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL)
+        try:
+            proc.wait()
+        except BaseException:
+            stop_process(proc)
+            raise
     if check and proc.returncode != 0:
         raise FoamError(f"{app} failed (exit {proc.returncode}) in {case}: {_last_error(log)} (see {log})")
     return log
