@@ -24,6 +24,8 @@ import sys
 import threading
 from pathlib import Path
 
+from erosion_post.errors import InputError  # erosion-post's readers (a wall STL it cannot read, steps.vtk_series)
+
 from .casegen.render import TemplateError
 from .config.caseconfig import CaseError, load_case
 from .steps.dem import DemError
@@ -232,16 +234,11 @@ def _command(args) -> int:
                   f"Pa/m ({100 * s['dpdz_upstream_error']:+.2f} % vs theory); summary: "
                   f"{args.run_dir / 'flow/flow-summary.json'}")
         elif args.command == "dem":
-            from erosion_post.errors import InputError
-
             from .steps.dem import run_dem_case
-            try:
-                s = run_dem_case(case, args.run_dir)
-            except InputError as exc:          # a wall STL the particle VTK cannot read (steps.vtk_series)
-                raise DemError(str(exc)) from None
+            s = run_dem_case(case, args.run_dir)
             print(f"dem: {s['particles']} particles, {s['steps']} steps on {s['np']} rank(s), "
                   f"{s['wall_time_s']:.1f} s; rows {s['rows']}; tables: {args.run_dir / 'DEM/post'}")
-    except (CaseError, TemplateError, FoamError, FileExistsError, DemError) as exc:
+    except (CaseError, TemplateError, FoamError, FileExistsError, DemError, InputError) as exc:
         print(f"contraction: error: {exc}", file=sys.stderr)
         return 2
     return 0

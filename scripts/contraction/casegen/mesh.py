@@ -164,7 +164,8 @@ def _signals_deferred() -> Iterator[Callable[[], None]]:
     saying "running". And an exception a handler raises while ctypes converts the arguments of a gmsh call comes
     out as a ctypes.ArgumentError, not as the interrupt. So while gmsh runs the two signals are only recorded;
     afterwards the original handlers are restored and called for a recorded signal, so the interrupt happens in
-    Python, when gmsh returns (the shipped presets mesh in under a minute)."""
+    Python, when gmsh returns (the shipped presets mesh in under a minute). Blocking the two signals with
+    pthread_sigmask instead does not hold them: a kill during gmsh still ended the process at once."""
     if threading.current_thread() is not threading.main_thread():   # only the main thread has signal handlers
         yield lambda: None
         return
