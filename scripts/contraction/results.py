@@ -36,12 +36,20 @@ from .files import atomic_write_text
 
 RESULTS_DIR = ROOT / "docs" / "results"
 
-#: the code every run-derived number depends on: the analysis, the C++ solver, recorders and force models, the
-#: templates and inputs they run, the case defaults, the mesh, and the steps that render the DEM and the liquid
-PHYSICS = ("erosion-post/src", "coupling/src", "coupling/applications", "liggghts-input", "foam-templates",
+#: the templates and inputs the contraction's members render (the validations' own, coupledBox, pipeFlow,
+#: dispersionBox, deposition, ..., are in their own Results' depends)
+CONTRACTION_INPUTS = ("foam-templates/coupledContraction", "foam-templates/steadyFlow", "liggghts-input/contraction",
+                      "liggghts-input/common")
+#: the code every run-derived number of the contraction depends on: the analysis, the C++ solver, recorders and
+#: force models, the templates and inputs they run, the case defaults, the mesh, and the steps that render the DEM
+#: and the liquid
+PHYSICS = ("erosion-post/src", "coupling/src", "coupling/applications", *CONTRACTION_INPUTS,
            "scripts/contraction/config", "scripts/contraction/casegen", "scripts/contraction/steps/dem.py",
            "scripts/contraction/steps/flowcase.py", "scripts/contraction/steps/coupled.py",
            "scripts/contraction/steps/events.py")
+#: the turbulentDispersion force model's own sources: a study whose members leave it out of their force list
+#: (coupling.turbulent_dispersion = "none", the paper's set-up) does not run them (a git pathspec exclusion)
+WITHOUT_DISPERSION = (":(exclude)coupling/src/cfdemCloud/subModels/force/turbulentDispersion",)
 REPORT = ("scripts/contraction/studies/report.py", "scripts/contraction/studies/wet_comparison.py")
 
 
@@ -59,11 +67,12 @@ class Result:
 
 RESULTS: dict[str, Result] = {r.name: r for r in (
     Result("convergence", "Mesh convergence of the wall-impact statistics", "make convergence",
-           PHYSICS + ("scripts/contraction/studies/convergence.py", "scripts/contraction/studies/gci.py")),
-    Result("paper", "The paper's study on the converged mesh", "make paper", PHYSICS + REPORT),
-    Result("wet", "Wet contacts against the paper's dry contacts", "make wet", PHYSICS + REPORT),
+           PHYSICS + ("scripts/contraction/studies/convergence.py", "scripts/contraction/studies/gci.py")
+           + WITHOUT_DISPERSION),
+    Result("paper", "The paper's study on the converged mesh", "make paper", PHYSICS + REPORT + WITHOUT_DISPERSION),
+    Result("wet", "Wet contacts against the paper's dry contacts", "make wet", PHYSICS + REPORT + WITHOUT_DISPERSION),
     Result("liquid-forces", "The liquid's added mass and pressure gradient in the paper's study",
-           "make liquid-forces", PHYSICS + REPORT),
+           "make liquid-forces", PHYSICS + REPORT + WITHOUT_DISPERSION),
     Result("dispersion", "The base fluid's members with the liquid's turbulent eddies on the particles",
            "make dispersion", PHYSICS + REPORT),
     Result("deposition", "Turbulent deposition in a vertical pipe against the published fits",
@@ -72,14 +81,16 @@ RESULTS: dict[str, Result] = {r.name: r for r in (
             "liggghts-input/deposition", "scripts/contraction/validation/deposition.py",
             "scripts/contraction/validation/coupled_box.py", "scripts/contraction/steps/foamrun.py")),
     Result("bench-coupling", "The coupling benchmark", "make bench",
-           ("coupling/src", "coupling/applications", "foam-templates", "liggghts-input", "bench/bench_coupling.py",
-            "bench/benchlib.py", "scripts/contraction/steps/foamrun.py")),
+           ("coupling/src", "coupling/applications", *CONTRACTION_INPUTS, "liggghts-input/bench",
+            "bench/bench_coupling.py", "bench/benchlib.py", "scripts/contraction/steps/foamrun.py")
+           + WITHOUT_DISPERSION),
     Result("bench-dispersion", "The cost of turbulentDispersion in the coupled step", "make bench-dispersion",
            ("coupling/src", "coupling/applications", "foam-templates", "liggghts-input", "bench/bench_dispersion.py",
             "bench/benchlib.py", "scripts/contraction/steps/foamrun.py", "scripts/contraction/steps/coupled.py")),
     Result("bench-scaling", "Strong scaling on 1 and 2 MPI ranks", "make bench-scaling",
-           ("coupling/src", "coupling/applications", "foam-templates", "liggghts-input", "bench/bench_scaling.py",
-            "bench/benchlib.py", "scripts/contraction/steps/foamrun.py")),
+           ("coupling/src", "coupling/applications", *CONTRACTION_INPUTS, "liggghts-input/bench",
+            "bench/bench_scaling.py", "bench/benchlib.py", "scripts/contraction/steps/foamrun.py")
+           + WITHOUT_DISPERSION),
 )}
 
 STAMP = re.compile(r"^<!-- results (\{.*\}) -->$", re.M)
