@@ -233,7 +233,7 @@ def _command(args) -> int:
         return 0
     if args.command == "dispersion-validation":
         from .steps import foamrun
-        from .validation.dispersion import TaylorSpec, write_taylor_validation
+        from .validation.dispersion import TAYLOR_WALKS, TaylorSpec, write_taylor_validation
         if not 2 <= args.particles_per_side <= 40:
             return _usage(f"--particles-per-side {args.particles_per_side} is out of range; allowed: 2 to 40")
         if not 0.5 <= args.end_time <= 100:
@@ -244,9 +244,12 @@ def _command(args) -> int:
         except foamrun.FoamError as exc:
             print(f"contraction: error: {exc}", file=sys.stderr)
             return 1
-        print(f"dispersion-validation: D = {r['D_mean']:.4g} m2/s against Taylor's {r['reference']:.4g} m2/s "
-              f"({100 * r['rel_error']:+.1f} %, allowed +-{100 * r['tolerance']:.0f} %): "
-              f"{'passed' if r['passed'] else 'FAILED'}; {args.out / 'taylor.csv'}")
+        for walk in TAYLOR_WALKS:
+            w = r[walk]
+            print(f"dispersion-validation ({walk}): D = {w['D_mean']:.4g} m2/s against Taylor's "
+                  f"{w['reference']:.4g} m2/s ({100 * w['rel_error']:+.1f} %, allowed +-{100 * w['tolerance']:.0f} "
+                  f"%): {'passed' if w['passed'] else 'FAILED'}")
+        print(f"dispersion-validation: {args.out / 'taylor.csv'}")
         return 0 if r["passed"] else 1
     if args.command == "deposition-validation":
         return _deposition_validation(args)
@@ -329,10 +332,13 @@ def _deposition_validation(args) -> int:
         return 1
     rows = {f"{x['tau_plus']:g}": x for x in r["rows"] if x["fluctuation"] == "anisotropic"}
     shown = ", ".join(f"{t}: {rows[t]['v_plus']:.3g}" for t in rows)
+    mixed = r.get("well_mixed")
+    mixed_text = (f"; tracers {'stay' if mixed['passed'] else 'do NOT stay'} well mixed (largest departure "
+                  f"{mixed['worst_sigmas']:.1f} sd)" if mixed else "")
     print(f"deposition-validation: u* = {r['flow']['u_star']:.4g} m/s (f {r['flow']['friction_factor']:.4g}, "
           f"Blasius {r['flow']['friction_factor_blasius']:.4g}); V+ (anisotropic) at tau+ {shown}: "
-          f"{'within' if r['passed'] else 'NOT within'} the fits' factors; {args.out / 'deposition.csv'}")
-    return 0 if r["passed"] else 1
+          f"{'within' if r['passed'] else 'NOT within'} the fits' factors{mixed_text}; {args.out / 'deposition.csv'}")
+    return 0 if r["passed"] and (not mixed or mixed["passed"]) else 1
 
 
 def _usage(message: str) -> int:

@@ -84,16 +84,35 @@ def test_a_short_deposition_run(tmp_path):
     assert flow["wall_cell_y_plus"] < 1
     assert flow["friction_factor"] == pytest.approx(flow["friction_factor_blasius"], rel=0.1)
     rows = {(x["fluctuation"], x["tau_plus"]): x for x in r["rows"]}
-    # the isotropic walk brings particles to the wall (tens of first contacts); the anisotropic one's damped
-    # near-wall eddies bring fewer (docs/validation.md, "Turbulent deposition": how far both are from the fits)
+    # both walks bring particles to the wall (tens of first contacts); the anisotropic one (the Langevin walk
+    # with the DNS's inner layer) brings more: the discrete walk's particles collect in the buffer layer, where
+    # its eddies die within a wall time unit (docs/validation.md, "Turbulent deposition": both against the fits)
     iso, aniso = rows[("isotropic", 20.0)], rows[("anisotropic", 20.0)]
-    assert iso["n_deposited"] >= 10 and iso["v_plus"] > 0
-    assert aniso["n_deposited"] < iso["n_deposited"]
+    assert iso["n_deposited"] >= 5 and iso["v_plus"] > 0
+    assert aniso["n_deposited"] > iso["n_deposited"]
     assert sum(iso["n_deposited_quarters"]) == iso["n_deposited_total"]
+    assert aniso["near_wall_t_plus"] and 3 < aniso["near_wall_t_plus"][0] < 10 and iso["near_wall_t_plus"] is None
     with open(tmp_path / "deposition.csv") as f:
         head = next(csv.reader(f))
     assert head[:5] == ["tau_plus", "v_plus", "v_plus_isotropic", "n_particles", "n_deposited"]
     assert (tmp_path / "deposition.png").stat().st_size > 10_000
+
+
+@pytest.mark.openfoam
+def test_tracers_stay_well_mixed(tmp_path):
+    # the well-mixed condition the Langevin walk's drift is built on (Thomson 1987): tracers released uniform over
+    # the pipe stay uniform, in the buffer layer too, where the walk's spread falls as y^2 (a walk without the
+    # drift collects them there: the discrete walk's deposition runs end with 8 - 16x the mean at y+ = 2 - 10)
+    spec = D.short_spec()
+    flow_dir = tmp_path / "flow"
+    flow = D.solve_pipe_flow(spec.pipe, flow_dir)
+    D.export_wall(flow_dir)
+    r = D.run_well_mixed(spec, flow_dir, flow, tmp_path / "well-mixed", particles=1000)
+    bands = {b["band"]: b for b in r["bands"]}
+    assert r["passed"], r["bands"]
+    # the near-wall band itself, within 3 of its standard deviations (~0.13 for 1,000 tracers)
+    assert abs(bands["0-10"]["concentration"] - 1) <= 3 * bands["0-10"]["sigma"]
+    assert bands["0-10"]["expected_count"] > 50
 
 
 @pytest.mark.parametrize("args, message", [

@@ -87,8 +87,11 @@ def runs(tmp_path_factory, flows):
 
 def test_the_eddies_move_the_particles(runs):
     log = (runs["anisotropic"] / "CFD/log.couplingFoam").read_text()
-    assert "Forces on the particles: 3(drag(DallaValle) Archimedes turbulentDispersion(anisotropic))" in log
-    assert "eddies drawn so far" in log
+    assert ("Forces on the particles: 3(drag(DallaValle) Archimedes turbulentDispersion(anisotropic, langevin))"
+            in log)
+    assert "Langevin steps so far" in log and "within 5 wall units of a wall T_L+ = " in log
+    iso_log = (runs["isotropic"] / "CFD/log.couplingFoam").read_text()
+    assert "turbulentDispersion(isotropic, eddyInteraction))" in iso_log and "eddies drawn so far" in iso_log
     assert (runs["anisotropic"] / "DEM/restart/dispersion.0.01").is_file()
     off, on, iso = _impacts(runs["none"]), _impacts(runs["anisotropic"]), _impacts(runs["isotropic"])
     assert len(on) > 0 and len(iso) > 0
@@ -172,17 +175,23 @@ def test_a_killed_run_resumes_with_its_eddies(runs, flows, tmp_path):
     _same(runs["anisotropic"], run, rtol=1e-4)
 
 
-def test_a_coupling_interval_longer_than_the_eddies_is_an_error(flows, tmp_path):
-    # 2,000 DEM steps of 2e-6 s per CFD step: 4 ms, longer than the eddies near the wall live and than the
-    # particle's relaxation time (~1.7 ms): their mean would no longer stand for them
-    run = _member(tmp_path, flows, ["coupling.turbulent_dispersion=anisotropic", "dem.coupling_every=2000",
+@pytest.mark.parametrize("variant, walk_time", [
+    ("isotropic", "s is longer than the eddy-particle interaction time"),
+    ("anisotropic", "s is longer than the time scale of the liquid velocity it sees"),
+])
+def test_a_coupling_interval_longer_than_the_walk_is_an_error(flows, tmp_path, variant, walk_time):
+    # 2,000 DEM steps of 2e-6 s per CFD step: 4 ms, longer than the eddies near the wall live (the discrete walk)
+    # or than the time scale the slipping particle sees (the Langevin walk), and than the particle's relaxation
+    # time (~1.7 ms): the interval's mean would no longer stand for the walk
+    run = _member(tmp_path, flows, [f"coupling.turbulent_dispersion={variant}", "dem.coupling_every=2000",
                                     "dem.write_every=4000"])
     r = _run(run)
     assert r.returncode != 0
     log = (run / "CFD/log.couplingFoam").read_text()
     assert "the coupling interval 0.0040" in log, log[-3000:]
-    assert "s is longer than the eddy-particle interaction time" in log
-    assert "of the particle's relaxation time" in log and "eddy lifetime" in log
+    assert walk_time in log
+    assert "of the particle's relaxation time" in log
+    assert ("eddy lifetime" if variant == "isotropic" else "Lagrangian") in log
     assert "Allowed: a coupling interval <=" in log
     assert "turbulentDispersion" in r.stderr and "Traceback" not in r.stderr
 
@@ -206,13 +215,22 @@ def test_the_default_of_a_ras_liquid_is_anisotropic(tmp_path):
     assert load_case(DEFAULT_CASE, ["fluid.name=base"]).coupling.turbulent_dispersion == "none"   # the paper's
 
 
-def test_tracers_in_homogeneous_turbulence_disperse_as_taylor_says(tmp_path):
+@pytest.mark.parametrize("walk", ["eddyInteraction", "langevin"])
+def test_tracers_in_homogeneous_turbulence_disperse_as_taylor_says(tmp_path, walk):
     # the short version of `make validate-dispersion`: 512 tracers over 50 eddy lifetimes (the statistical error
     # of D is ~3.6 % here, ~1.3 % in the full run that holds the 5 %)
-    from contraction.validation.dispersion import TaylorSpec, run_taylor, taylor_diffusivity
-    spec = TaylorSpec(n_side=8, end_time=1.0)
-    # the reference: sigma^2 t_e / 2 for holds of 20 coupling steps exactly
-    assert taylor_diffusivity(spec) == pytest.approx(spec.sigma**2 * spec.eddy_lifetime / 2, rel=1e-9)
+    from contraction.validation.dispersion import TaylorSpec, langevin_time_scale, run_taylor, taylor_diffusivity
+    spec = TaylorSpec(n_side=8, end_time=1.0, walk=walk)
+    if walk == "eddyInteraction":
+        # the reference: sigma^2 t_e / 2 for holds of 20 coupling steps exactly
+        assert taylor_diffusivity(spec) == pytest.approx(spec.sigma**2 * spec.eddy_lifetime / 2, rel=1e-9)
+    else:
+        # Taylor's sigma^2 T of an exponential autocorrelation, at the coupling interval too
+        T = langevin_time_scale(spec)
+        assert T == pytest.approx(1.5 / spec.omega, rel=1e-12)
+        assert taylor_diffusivity(spec) == pytest.approx(spec.sigma**2 * T, rel=1e-9)
     r = run_taylor(spec, tmp_path / "box")
     assert r["particles"] == 512
     assert abs(r["rel_error"]) < 0.1, r
+    log = (tmp_path / "box" / "CFD" / "log.couplingFoam").read_text()
+    assert f"turbulentDispersion(isotropic, {walk})" in log

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 import shutil
 import warnings
 from dataclasses import asdict, dataclass, field, replace
@@ -35,7 +36,7 @@ from ..casegen.wall_stl import triangle_normals_areas
 from ..config.demconfig import MAX_RAYLEIGH_FRACTION
 from ..files import atomic_path, atomic_write_json
 from ..steps.foamrun import run_foam
-from .coupled_box import BOX_PATCHES, NO_DISPERSION
+from .coupled_box import BOX_PATCHES, NO_DISPERSION, WALK_OF
 
 FLUCTUATIONS = ("anisotropic", "isotropic")
 #: the share of the Rayleigh time the DEM step is given (the coupling's check allows MAX_RAYLEIGH_FRACTION)
@@ -91,6 +92,7 @@ class DepositionSpec:
     g: float = 9.81
     seed: int = 1
     np: int = 1
+    well_mixed: bool = True          # also run the well-mixed check (tracers, anisotropic)
 
     def __post_init__(self) -> None:
         if not self.tau_plus or min(self.tau_plus) <= 0:
@@ -217,12 +219,14 @@ class SizeRun:
     skin: float
 
 
-def size_run(spec: DepositionSpec, tau_plus: float, u_star: float) -> SizeRun:
+def size_run(spec: DepositionSpec, tau_plus: float, u_star: float, cfd_dt_plus: float | None = None) -> SizeRun:
+    """The numbers of one size; ``cfd_dt_plus`` sets the coupling interval in wall time units (the well-mixed
+    check's tracers: the Langevin walk's time scale, >= 5 wall units, not the particle's, sets it)."""
     p = spec.pipe
     t_wall = p.nu / u_star**2
     tau_p = tau_plus * t_wall
     d = math.sqrt(18 * p.rho_f * p.nu * tau_p / spec.rho_p)
-    cfd_dt = min(tau_p / 4, t_wall)
+    cfd_dt = cfd_dt_plus * t_wall if cfd_dt_plus else min(tau_p / 4, t_wall)
     substeps = max(1, math.ceil(cfd_dt / (0.5 * d / (2 * u_star))))
     dem_dt = cfd_dt / substeps
     # the Rayleigh time that makes dem_dt its RAYLEIGH_SHARE: G = rho (pi R / (t_R (0.1631 nu + 0.8766)))^2
@@ -288,7 +292,8 @@ def prepare_size_case(spec: DepositionSpec, run: SizeRun, fluctuation: str, flow
         "alpha_min": 0.2, "vf_deposit": "divided", "vf_bandwidth": 3 * run.d, "ddt_alpha": "particleFlux",
         "drag_model": "SchillerNaumann", "interpolation": "true",
         "force_models": "(drag Archimedes turbulentDispersion)", "added_mass": 0.0, "dem_density": spec.rho_p,
-        "dispersion_fluctuation": fluctuation, "dispersion_seed": spec.seed, "rho_fluid": p.rho_f,
+        "dispersion_fluctuation": fluctuation, "dispersion_walk": WALK_OF[fluctuation], "dispersion_seed": spec.seed,
+        "rho_fluid": p.rho_f,
         "gz": spec.g, "youngs_modulus": run.youngs_modulus, "poisson_ratio": POISSON, "rho_particle": spec.rho_p,
         "d_min": run.d, "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION,
         # DEM
@@ -377,35 +382,85 @@ def run_size(spec: DepositionSpec, run: SizeRun, fluctuation: str, flow: Path, f
     v_plus = lam * to_v_plus
     # the rate quarter by quarter: constant once the near-wall concentration has developed
     quarters = [deposition_rate(t_dep, q * run.end_time / 4, (q + 1) * run.end_time / 4) for q in range(4)]
-    profile = near_wall_profile(run_dir / "DEM" / "post" / "positions.dump", spec.pipe.radius,
-                                spec.pipe.nu / u_star, t_dep)
+    dump, unit = run_dir / "DEM" / "post" / "positions.dump", spec.pipe.nu / u_star
+    profile = near_wall_profile(dump, spec.pipe.radius, unit, t_dep)
+    mixed = near_wall_profile(dump, spec.pipe.radius, unit, t_dep, airborne_only=False)
+    t_l = near_wall_time_scale(cfd / "log.couplingFoam")
     return {"tau_plus": run.tau_plus, "fluctuation": fluctuation, "v_plus": v_plus,
             "v_plus_low": v_plus * max(0.0, 1 - 1.96 / math.sqrt(n)) if n else 0.0,
             "v_plus_high": v_plus * (1 + 1.96 / math.sqrt(n)) if n else math.nan,
             "n_particles": len(x), "n_deposited": n, "n_deposited_total": int(np.isfinite(t_dep).sum()),
             "v_plus_quarters": [q[0] * to_v_plus for q in quarters], "n_deposited_quarters": [q[1] for q in quarters],
-            "airborne_share_by_y_plus_end": profile, "run": asdict(run), "run_dir": str(run_dir)}
+            "airborne_share_by_y_plus_end": profile, "all_share_by_y_plus_end": mixed,
+            "near_wall_t_plus": list(t_l) if t_l else None, "run": asdict(run), "run_dir": str(run_dir)}
 
 
-#: the wall-distance bands (wall units) of the airborne particles' profile at the end
+#: the wall-distance bands (wall units) of the particles' profile at the end
 PROFILE_BANDS = (0.0, 2.0, 5.0, 10.0, 30.0, 100.0, math.inf)
+#: the band of the well-mixed check (where a walk without drift correction collects its particles)
+NEAR_WALL_BAND = (0.0, 10.0)
 
 
-def near_wall_profile(dump: Path, radius: float, wall_unit: float, t_dep: np.ndarray) -> dict[str, float]:
-    """The share of the particles not yet deposited that lie in each band of y+ at the run's end (from the
-    last frame of the positions dump), against the band's share of the cross-section (uniform: 1)."""
+def near_wall_profile(dump: Path, radius: float, wall_unit: float, t_dep: np.ndarray,
+                      airborne_only: bool = True) -> dict[str, float]:
+    """The concentration in each band of y+ at the run's end (from the last frame of the positions dump) over the
+    mean concentration (uniform: 1 in every band): of the particles not yet deposited (``airborne_only``), or of
+    all of them (the well-mixed check: tracers that start uniform must stay so)."""
     text = dump.read_text().split("ITEM: TIMESTEP")[-1].strip().splitlines()
     n = int(text[2])
     rows = np.array([line.split() for line in text[8:8 + n]], dtype=float)
-    airborne = ~np.isfinite(t_dep[rows[:, 0].astype(int) - 1])
-    y_plus = (radius - np.hypot(rows[airborne, 1], rows[airborne, 2])) / wall_unit
+    chosen = (~np.isfinite(t_dep[rows[:, 0].astype(int) - 1]) if airborne_only
+              else np.ones(len(rows), dtype=bool))
+    y_plus = (radius - np.hypot(rows[chosen, 1], rows[chosen, 2])) / wall_unit
     out = {}
-    for lo, hi in zip(PROFILE_BANDS[:-1], PROFILE_BANDS[1:]):
+    for lo, hi in list(zip(PROFILE_BANDS[:-1], PROFILE_BANDS[1:])) + [NEAR_WALL_BAND]:
         r_out, r_in = radius - lo * wall_unit, max(radius - hi * wall_unit, 0.0)
         area = (r_out**2 - r_in**2) / radius**2
         share = float(((y_plus >= lo) & (y_plus < hi)).sum()) / max(len(y_plus), 1)
         out[f"{lo:g}-{hi:g}"] = share / area
     return out
+
+
+def near_wall_time_scale(log: Path) -> tuple[float, float] | None:
+    """The range of the Langevin walk's T_L+ within 5 wall units of the wall, as couplingFoam logs it (None when
+    the log has none: the eddy-interaction walk)."""
+    m = re.search(r"within 5 wall units of a wall T_L\+ = (\S+) - (\S+)", log.read_text() if log.is_file() else "")
+    return (float(m.group(1)), float(m.group(2))) if m else None
+
+
+#: the well-mixed check: tracers (tau+ = 0.01: their turbophoretic drift, C ~ sigma^(-2 tau_p / T), is below 1 %
+#: across the buffer layer; at tau+ = 0.3 it is already ~40 %), a coupling interval of a quarter wall time unit
+#: (the Langevin walk's time scale is >= 5 there), a run of 300 wall time units (several near-wall mixing times
+#: y+^2 / nu_t+ within y+ = 30)
+WELL_MIXED = {"tau_plus": 0.01, "cfd_dt_plus": 0.25, "duration_plus": 300.0}
+
+
+def well_mixed_bands(shares: dict[str, float], n: int, radius_plus: float) -> list[dict[str, float]]:
+    """Each band's concentration over the mean with its statistical spread: a uniform suspension of n particles
+    puts n A_band / A particles in it (Poisson), so C/C_mean has the standard deviation 1 / sqrt(n A_band / A)."""
+    out = []
+    for lo, hi in list(zip(PROFILE_BANDS[:-1], PROFILE_BANDS[1:])) + [NEAR_WALL_BAND]:
+        r_out, r_in = 1 - lo / radius_plus, max(1 - hi / radius_plus, 0.0)
+        expected = n * (r_out**2 - r_in**2)
+        out.append({"band": f"{lo:g}-{hi:g}", "concentration": shares[f"{lo:g}-{hi:g}"],
+                    "sigma": 1 / math.sqrt(expected) if expected > 0 else math.inf, "expected_count": expected})
+    return out
+
+
+def run_well_mixed(spec: DepositionSpec, flow: Path, flow_result: dict[str, object], run_dir: Path,
+                   particles: int, duration_plus: float = WELL_MIXED["duration_plus"]) -> dict[str, object]:
+    """Tracers that start uniform must stay uniform (the well-mixed condition the Langevin walk's drift is built
+    on): the anisotropic walk's concentration by y+ at the end of the run, band by band against its spread."""
+    u_star = float(flow_result["u_star"])  # type: ignore[arg-type]
+    mixed_spec = replace(spec, particles=particles, duration_plus=duration_plus)
+    run = size_run(mixed_spec, WELL_MIXED["tau_plus"], u_star, cfd_dt_plus=WELL_MIXED["cfd_dt_plus"])
+    row = run_size(mixed_spec, run, "anisotropic", flow, flow_result, run_dir)
+    bands = well_mixed_bands(row["all_share_by_y_plus_end"], particles,  # type: ignore[arg-type]
+                             float(flow_result["R_plus"]))  # type: ignore[arg-type]
+    worst = max(abs(b["concentration"] - 1) / b["sigma"] for b in bands)
+    return {"tau_plus": run.tau_plus, "particles": particles, "duration_plus": duration_plus, "bands": bands,
+            "worst_sigmas": worst, "passed": bool(worst <= 3.0), "near_wall_t_plus": row["near_wall_t_plus"],
+            "run_dir": str(run_dir)}
 
 
 # --------------------------------------------------------------------------------------- the published fits
@@ -508,8 +563,9 @@ def results_table(result: dict[str, object]) -> str:
              f"{spec['duration_plus']:g} wall time units (at least 20 tau+); V+ from the deposits of the second "
              "half (95 % Poisson interval).", "",
              "| tau+ | d (um) | V+ anisotropic | deposits | V+ isotropic | deposits | Wood 1981 | "
-             "Papavergos & Hedley 1984 | anisotropic within the fits' factor |",
-             "|---:|---:|---|---:|---|---:|---:|---:|---|"]
+             "Papavergos & Hedley 1984 | anisotropic within the fits' factor | all particles at y+ < 10 at the end "
+             "(uniform: 1), anisotropic / isotropic |",
+             "|---:|---:|---|---:|---|---:|---:|---:|---|---|"]
 
     def cell(r: dict[str, object] | None) -> tuple[str, str]:
         if not r:
@@ -525,8 +581,24 @@ def results_table(result: dict[str, object]) -> str:
         ok = within_fits(t, float(a["v_plus"])) if a else None  # type: ignore[arg-type]
         lines.append(f"| {t:g} | {d:.2f} | {ca[0]} | {ca[1]} | {ci[0]} | {ci[1]} | "
                      f"{float(wood_1981(np.array([t]))[0]):.2g} | {float(papavergos_hedley_1984(np.array([t]))[0]):.2g} | "
-                     f"{'n/a (outside 1 - 100)' if ok is None else ('yes' if ok else 'no')} |")
+                     f"{'n/a (outside 1 - 100)' if ok is None else ('yes' if ok else 'no')} | "
+                     f"{_mixed(a)} / {_mixed(i)} |")
+    mixed = result.get("well_mixed")
+    if mixed:
+        lines += ["", f"The well-mixed check (`anisotropic`, the Langevin walk): {mixed['particles']} tracers "
+                  f"(tau+ = {mixed['tau_plus']:g}) released uniform, their concentration by y+ after "
+                  f"{mixed['duration_plus']:g} wall time units over the mean (uniform: 1; the spread of a uniform "
+                  f"suspension 1 / sqrt(expected count)): the largest departure {mixed['worst_sigmas']:.1f} "
+                  f"standard deviations ({'within' if mixed['passed'] else 'beyond'} the 3 allowed).", "",
+                  "| y+ band | C / C_mean | spread (1 sd) |", "|---|---:|---:|"]
+        lines += [f"| {b['band']} | {b['concentration']:.2f} | {b['sigma']:.2f} |" for b in mixed["bands"]]
     return "\n".join(lines) + "\n"
+
+
+def _mixed(r: dict[str, object] | None) -> str:
+    band = f"{NEAR_WALL_BAND[0]:g}-{NEAR_WALL_BAND[1]:g}"
+    shares = (r or {}).get("all_share_by_y_plus_end") or {}
+    return f"{float(shares[band]):.2f}" if band in shares else ""  # type: ignore[index]
 
 
 def write_deposition_validation(out: Path, spec: DepositionSpec, publish: bool = False) -> dict[str, object]:
@@ -548,11 +620,13 @@ def write_deposition_validation(out: Path, spec: DepositionSpec, publish: bool =
         run = size_run(spec, tau_plus, u_star)
         for fl in spec.fluctuations:
             rows.append(run_size(spec, run, fl, flow_dir, flow, base / f"{fl}-tau{tau_plus:g}"))
+    mixed = (run_well_mixed(spec, flow_dir, flow, base / "well-mixed", spec.particles)
+             if "anisotropic" in spec.fluctuations and spec.well_mixed else None)
     checks = {f"{r['tau_plus']:g}": within_fits(float(r["tau_plus"]), float(r["v_plus"]))  # type: ignore[arg-type]
               for r in rows if r["fluctuation"] == "anisotropic"}
     accepted = [v for v in checks.values() if v is not None]
     result = {"flow": {k: v for k, v in flow.items() if not k.startswith("profile")}, "rows": rows,
-              "within_fits": checks, "passed": bool(accepted) and all(accepted),
+              "within_fits": checks, "passed": bool(accepted) and all(accepted), "well_mixed": mixed,
               "acceptance": [{"tau_plus_from": lo, "tau_plus_to": hi, "factor": f} for lo, hi, f in ACCEPTANCE],
               "spec": asdict(spec)}
     write_deposition_csv(rows, out / "deposition.csv")
@@ -568,4 +642,4 @@ def short_spec(np_: int = 1) -> DepositionSpec:
     """The short version `make test` runs: one size in the inertial regime (where a few hundred particles give
     tens of deposits), fewer particles, a coarser pipe."""
     return replace(DepositionSpec(), tau_plus=(20.0,), particles=400, duration_plus=300.0, np=np_,
-                   pipe=replace(PipeSpec(), n_core=12, n_radial=24))
+                   pipe=replace(PipeSpec(), n_core=12, n_radial=24), well_mixed=False)

@@ -11,13 +11,20 @@ m dt and (m + 1) dt, a share f = t_e/dt - m of the longer ones, mean t_e), and a
 holds T_j has D = sigma^2 <T^2> / (2 <T>) = sigma^2 dt^2 ((1 - f) m^2 + f (m + 1)^2) / (2 t_e). A particle's lag
 behind the liquid (tau_p) does not change the long-time D: its displacement differs from the liquid's by a bounded
 amount.
+
+The Langevin walk (walk langevin) draws each component as an Ornstein-Uhlenbeck process of time scale
+T = nu_t / (Sc_t sigma^2) (here nu_t = k / omega of kOmegaSST without mean shear, so T = 1.5 / omega), sampled
+every coupling interval dt (w_{j+1} = a w_j + sqrt(1 - a^2) z, a = exp(-dt/T)) and held over it scaled by
+sqrt(c), c = tanh(x/2) / (x/2) with x = dt / T. The held values correlate as a^|j| with variance c sigma^2, so
+the displacement over n intervals has the variance n dt^2 c sigma^2 (1 + a) / (1 - a) for large n, and
+D = c sigma^2 dt (1 + a) / (2 (1 - a)) = sigma^2 T: Taylor's value of an exponential autocorrelation, at any dt.
 """
 
 from __future__ import annotations
 
 import csv
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +46,8 @@ class TaylorSpec:
     mu: float = 0.02                # tau_p = rho d^2 / (18 mu) = 0.11 ms << t_e
     g: float = 0.0
     fluctuation: str = "isotropic"
+    walk: str = "eddyInteraction"    # or langevin
+    schmidt: float = 1.0             # Sc_t of the Langevin walk (its default)
     seed: int = 1
     n_side: int = 12                # particles on an n^3 lattice
     spacing: float = 0.5e-3
@@ -59,6 +68,8 @@ class TaylorSpec:
         if self.fluctuation not in ("isotropic", "anisotropic"):
             raise ValueError(f"dispersion validation: fluctuation = {self.fluctuation!r}; allowed: isotropic, "
                              "anisotropic")
+        if self.walk not in ("eddyInteraction", "langevin"):
+            raise ValueError(f"dispersion validation: walk = {self.walk!r}; allowed: eddyInteraction, langevin")
         steps = self.cfd_dt / self.dem_dt
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"dispersion validation: cfd_dt / dem_dt = {steps} must be an integer")
@@ -81,8 +92,19 @@ class TaylorSpec:
         return self.rho_p * self.d**2 / (18.0 * self.mu)
 
 
+def langevin_time_scale(s: TaylorSpec) -> float:
+    """T = nu_t / (Sc_t sigma^2) with kOmegaSST's nu_t = k / omega (no mean shear): 1.5 / (Sc_t omega)."""
+    return (s.k / s.omega) / (s.schmidt * s.sigma**2)
+
+
 def taylor_diffusivity(s: TaylorSpec) -> float:
     """The model's own long-time dispersion coefficient per component (module docstring)."""
+    if s.walk == "langevin":
+        T = langevin_time_scale(s)
+        x = s.cfd_dt / T
+        a = math.exp(-x)
+        c = math.tanh(x / 2) / (x / 2)
+        return c * s.sigma**2 * s.cfd_dt * (1 + a) / (2 * (1 - a))
     ratio = s.eddy_lifetime / s.cfd_dt
     m = math.floor(ratio + 1e-12)
     f = ratio - m
@@ -102,7 +124,7 @@ def template_values(s: TaylorSpec) -> dict[str, object]:
         "alpha_min": 0.2, "vf_deposit": "divided", "vf_bandwidth": 3 * s.d, "ddt_alpha": "particleFlux",
         "drag_model": "SchillerNaumann", "interpolation": "true",
         "force_models": "(drag Archimedes turbulentDispersion)", "added_mass": 0.0, "dem_density": s.rho_p,
-        "dispersion_fluctuation": s.fluctuation, "dispersion_seed": s.seed,
+        "dispersion_fluctuation": s.fluctuation, "dispersion_walk": s.walk, "dispersion_seed": s.seed,
         "rho_fluid": s.rho_f, "gz": -s.g, "youngs_modulus": s.youngs_modulus, "poisson_ratio": s.poisson_ratio,
         "rho_particle": s.rho_p, "d_min": s.d, "k": s.k, "omega": s.omega,
         # DEM
@@ -149,7 +171,8 @@ def run_taylor(s: TaylorSpec, run_dir: str | Path) -> dict[str, object]:
     run_foam("couplingFoam", cfd, np=s.np)
     steps, x = read_positions(run_dir / "DEM" / "post" / "positions.dump")
     t = steps * s.dem_dt
-    D = diffusivity(t, x, 10 * s.eddy_lifetime)
+    lag = 10 * (langevin_time_scale(s) if s.walk == "langevin" else s.eddy_lifetime)
+    D = diffusivity(t, x, lag)
     ref = taylor_diffusivity(s)
     return {"D": D.tolist(), "D_mean": float(D.mean()), "reference": ref,
             "rel_error": float(D.mean() / ref - 1), "rel_error_components": (D / ref - 1).tolist(),
@@ -175,13 +198,22 @@ def write_taylor_csv(results: dict[str, dict[str, object]], path: Path) -> None:
 TAYLOR_TOLERANCE = 0.05
 
 
+#: the walks the check runs, each with the fluctuation it is chosen with by default (the box has no walls near
+#: the tracers, so the anisotropic share is 1 there and the isotropic fluctuation stands for both)
+TAYLOR_WALKS = ("eddyInteraction", "langevin")
+
+
 def write_taylor_validation(out: Path, spec: TaylorSpec) -> dict[str, object]:
-    """Run the homogeneous-turbulence check into out/runs/taylor and write out/taylor.csv and out/taylor.json
-    (each written whole, after the run); returns the result with ``passed``."""
+    """Run the homogeneous-turbulence check for each walk into out/runs/taylor-<walk> and write out/taylor.csv
+    and out/taylor.json (each written whole, after the runs); returns {walk: result, "passed": all passed}."""
     out = Path(out)
-    result = run_taylor(spec, out / "runs" / "taylor")
-    result["tolerance"] = TAYLOR_TOLERANCE
-    result["passed"] = bool(abs(result["rel_error"]) <= TAYLOR_TOLERANCE)
-    write_taylor_csv({f"tracers, {spec.fluctuation}": result}, out / "taylor.csv")
-    atomic_write_json(out / "taylor.json", result)
-    return result
+    results: dict[str, dict[str, object]] = {}
+    for walk in TAYLOR_WALKS:
+        r = run_taylor(replace(spec, walk=walk), out / "runs" / f"taylor-{walk}")
+        r["tolerance"] = TAYLOR_TOLERANCE
+        r["passed"] = bool(abs(r["rel_error"]) <= TAYLOR_TOLERANCE)
+        results[walk] = r
+    write_taylor_csv({f"tracers, {spec.fluctuation}, {w}": r for w, r in results.items()}, out / "taylor.csv")
+    summary: dict[str, object] = {**results, "passed": all(r["passed"] for r in results.values())}
+    atomic_write_json(out / "taylor.json", summary)
+    return summary

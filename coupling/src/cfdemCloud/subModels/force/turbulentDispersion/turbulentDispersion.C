@@ -1,6 +1,10 @@
 #include "turbulentDispersion.H"
 #include "counterNormal.H"
 #include "wallPolyPatch.H"
+#include "wallFvPatch.H"
+#include "fvcGrad.H"
+#include "fvcSurfaceIntegrate.H"
+#include "linear.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include "IOmanip.H"
@@ -40,6 +44,43 @@ namespace
         return dict.subDict("turbulentDispersionCoeffs");
     }
 
+    //- The walk of turbulentDispersionCoeffs (langevin: true): walk, or the
+    //  default of the fluctuation (langevin with anisotropic: the near-wall
+    //  variance needs the drift; eddyInteraction with isotropic)
+    bool langevinWalk(const Foam::dictionary& coeffs)
+    {
+        const Foam::word fluct(coeffs.get<Foam::word>("fluctuation"));
+        const Foam::word walk
+        (
+            coeffs.getOrDefault<Foam::word>
+            (
+                "walk", fluct == "anisotropic" ? "langevin" : "eddyInteraction"
+            )
+        );
+        if (walk != "langevin" && walk != "eddyInteraction")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "turbulentDispersionCoeffs: unknown walk " << walk
+                << "; allowed: (eddyInteraction langevin)"
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return walk == "langevin";
+    }
+
+    //- The share of the walk's variance a value held over a coupling
+    //  interval of x time scales is given: the held values of successive
+    //  intervals correlate as exp(-x)^|j|, so with the share tanh(x/2)/(x/2)
+    //  the long-time dispersion is the walk's own sigma^2 T at any interval
+    //  (1 - x^2/12 for short intervals, 2/x for long ones)
+    Foam::scalar heldShare(const Foam::scalar x)
+    {
+        if (x < 1e-4)
+        {
+            return 1 - Foam::sqr(x)/12;
+        }
+        return std::tanh(x/2)/(x/2);
+    }
+
     Foam::scalar positive(const Foam::dictionary& coeffs, const Foam::word& key)
     {
         const Foam::scalar v = coeffs.get<Foam::scalar>(key);
@@ -63,6 +104,8 @@ Foam::forceModels::turbulentDispersion::turbulentDispersion
     forceModel(dict, mesh),
     coeffs_(dispersionCoeffs(dict)),
     fluctuation_(eddyFluctuation::New(coeffs_)),
+    langevin_(langevinWalk(coeffs_)),
+    schmidt_(coeffs_.found("turbulentSchmidt") ? positive(coeffs_, "turbulentSchmidt") : 1.0),
     seed_(std::uint64_t(coeffs_.get<label>("seed"))),
     rhoP_(positive(coeffs_, "particleDensity"))
 {}
@@ -117,6 +160,220 @@ void Foam::forceModels::turbulentDispersion::correct
             gatherWalls();
         }
         gatherWallShear(U);
+    }
+    if (langevin_)
+    {
+        updateLangevinFields();
+    }
+}
+
+
+Foam::wordList Foam::forceModels::turbulentDispersion::cellFieldTypes() const
+{
+    const volScalarField& k = k_();
+    wordList types(k.boundaryField().size(), "calculated");
+    forAll(types, patchi)
+    {
+        if (k.boundaryField()[patchi].coupled())
+        {
+            types[patchi] = k.boundaryField()[patchi].type();
+        }
+    }
+    return types;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::forceModels::turbulentDispersion::cellField
+(
+    const word& name,
+    const dimensionSet& dims
+) const
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            IOobject(name, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+            mesh_,
+            dimensionedScalar("zero", dims, 0.0),
+            cellFieldTypes()
+        )
+    );
+}
+
+
+void Foam::forceModels::turbulentDispersion::updateLangevinFields()
+{
+    if (!mesh_.foundObject<volScalarField>("nut") || (fluctuation_->nearWall() && !mesh_.foundObject<volScalarField>("nu")))
+    {
+        FatalErrorInFunction
+            << "turbulentDispersion walk langevin: its time scale nu_t / (Sc_t "
+            << "sigma_n^2) needs the liquid's fields nu and nut; this case has "
+            << (mesh_.foundObject<volScalarField>("nu") ? "" : "no nu ")
+            << (mesh_.foundObject<volScalarField>("nut") ? "" : "no nut")
+            << ". Allowed: an incompressible liquid with a RAS model" << exit(FatalError);
+    }
+    const volScalarField& nut = mesh_.lookupObject<volScalarField>("nut");
+    const volScalarField& k = k_();
+    const bool nearWall = fluctuation_->nearWall();
+    // the kinematic viscosity of y+ (near walls only)
+    const scalarField nu
+    (
+        nearWall
+      ? mesh_.lookupObject<volScalarField>("nu").primitiveField()
+      : scalarField(mesh_.nCells(), 0.0)
+    );
+    const vectorField& C = mesh_.C();
+    if (nearWall && cellWallTri_.size() != mesh_.nCells())
+    {
+        cellWallTri_.setSize(mesh_.nCells());
+        cellWallDistance_.setSize(mesh_.nCells());
+        cellWallNormal_.setSize(mesh_.nCells());
+        forAll(C, c)
+        {
+            const pointIndexHit hit = wallSearch_->nearest(C[c], vector::uniform(GREAT));
+            cellWallTri_[c] = hit.index();
+            const vector r = C[c] - hit.hitPoint();
+            cellWallDistance_[c] = mag(r);
+            cellWallNormal_[c] = mag(r) > SMALL ? r/mag(r) : -walls_()[hit.index()].unitNormal(walls_().points());
+        }
+        // the walls' curvature div(n): n of the cells, the inward normal on
+        // the walls (the walls do not move: once)
+        volVectorField nField
+        (
+            IOobject("dispersion:wallNormal", mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+            mesh_,
+            dimensionedVector("zero", dimless, Zero),
+            cellFieldTypes()
+        );
+        nField.primitiveFieldRef() = cellWallNormal_;
+        forAll(mesh_.boundary(), patchi)
+        {
+            if (nField.boundaryField()[patchi].coupled())
+            {
+                continue;
+            }
+            fvPatchVectorField& nP = nField.boundaryFieldRef()[patchi];
+            if (isA<wallFvPatch>(mesh_.boundary()[patchi]))
+            {
+                nP == -mesh_.boundary()[patchi].nf();
+            }
+            else
+            {
+                nP == nP.patchInternalField();
+            }
+        }
+        nField.correctBoundaryConditions();
+        divNormalInterp_.clear();
+        divNormal_ = tmp<volScalarField>(new volScalarField("dispersion:divWallNormal", fvc::surfaceIntegrate(mesh_.Sf() & linearInterpolate(nField))));
+        if (interpolate_)
+        {
+            divNormalInterp_.reset(new interpolationCellPoint<scalar>(divNormal_()));
+        }
+    }
+
+    tmp<volScalarField> sn = cellField("dispersion:sigmaN", dimVelocity);
+    tmp<volScalarField> st = cellField("dispersion:sigmaT", dimVelocity);
+    tmp<volScalarField> tl = cellField("dispersion:timeL", dimTime);
+    scalarField& snI = sn.ref().primitiveFieldRef();
+    scalarField& stI = st.ref().primitiveFieldRef();
+    scalarField& tlI = tl.ref().primitiveFieldRef();
+    // near walls, the range of T_L+ = T_L u_tau^2 / nu of the cells within
+    // 5 wall units of a wall (for the log)
+    scalar tPlusMin = GREAT, tPlusMax = -GREAT;
+    forAll(C, c)
+    {
+        scalar yPlus = GREAT;
+        scalar uTau = 0;
+        if (nearWall)
+        {
+            uTau = max(uTauTri_[cellWallTri_[c]], std::pow(Cmu, 0.25)*std::sqrt(k[c]));
+            yPlus = uTau*cellWallDistance_[c]/nu[c];
+        }
+        scalar a, b;
+        fluctuation_->rms(k[c], yPlus, uTau, a, b);
+        snI[c] = a;
+        stI[c] = b;
+        const scalar nuT = fluctuation_->eddyViscosity(nut[c], yPlus, uTau, nu[c]);
+        tlI[c] = sqr(a) > VSMALL ? nuT/(schmidt_*sqr(a)) : 0;
+        if (yPlus < 5 && tlI[c] > 0)
+        {
+            const scalar tPlus = tlI[c]*sqr(uTau)/nu[c];
+            tPlusMin = min(tPlusMin, tPlus);
+            tPlusMax = max(tPlusMax, tPlus);
+        }
+    }
+    // on the walls: the spreads of the wall's k at y+ = 0 (anisotropic: no
+    // wall-normal fluctuation; with a low-Re k of 0 none at all), the time
+    // scale of the cell next to it; elsewhere the cell's values (the coupled
+    // patches by their own type)
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (k.boundaryField()[patchi].coupled())
+        {
+            continue;
+        }
+        fvPatchScalarField& snP = sn.ref().boundaryFieldRef()[patchi];
+        fvPatchScalarField& stP = st.ref().boundaryFieldRef()[patchi];
+        fvPatchScalarField& tlP = tl.ref().boundaryFieldRef()[patchi];
+        if (isA<wallFvPatch>(mesh_.boundary()[patchi]))
+        {
+            const scalarField& kb = k.boundaryField()[patchi];
+            scalarField a(kb.size()), b(kb.size());
+            forAll(kb, facei)
+            {
+                fluctuation_->rms(kb[facei], nearWall ? 0 : GREAT, 0, a[facei], b[facei]);
+            }
+            snP == a;
+            stP == b;
+        }
+        else
+        {
+            snP == snP.patchInternalField();
+            stP == stP.patchInternalField();
+        }
+        tlP == tlP.patchInternalField();
+    }
+    sn.ref().correctBoundaryConditions();
+    st.ref().correctBoundaryConditions();
+    tl.ref().correctBoundaryConditions();
+
+    // the interpolations refer to the fields: dropped before them
+    sigmaNInterp_.clear();
+    sigmaTInterp_.clear();
+    timeLInterp_.clear();
+    gradSigmaNInterp_.clear();
+    gradSigmaTInterp_.clear();
+    // Gauss gradients of the face values (linear; the walls' own values),
+    // whatever the case's gradSchemes say
+    gradSigmaN_ = fvc::grad(linearInterpolate(sn()));
+    gradSigmaT_ = fvc::grad(linearInterpolate(st()));
+    sigmaN_ = sn;
+    sigmaT_ = st;
+    timeL_ = tl;
+    if (interpolate_)
+    {
+        sigmaNInterp_.reset(new interpolationCellPoint<scalar>(sigmaN_()));
+        sigmaTInterp_.reset(new interpolationCellPoint<scalar>(sigmaT_()));
+        timeLInterp_.reset(new interpolationCellPoint<scalar>(timeL_()));
+        gradSigmaNInterp_.reset(new interpolationCellPoint<vector>(gradSigmaN_()));
+        gradSigmaTInterp_.reset(new interpolationCellPoint<vector>(gradSigmaT_()));
+    }
+    if (!timeScaleLogged_)
+    {
+        reduce(tPlusMin, minOp<scalar>());
+        reduce(tPlusMax, maxOp<scalar>());
+        Info<< "turbulentDispersion langevin: Sc_t " << schmidt_
+            << ", Lagrangian time scale T_L = " << gMin(timeL_().primitiveField())
+            << " - " << gMax(timeL_().primitiveField()) << " s";
+        if (tPlusMax > 0)
+        {
+            Info<< "; within 5 wall units of a wall T_L+ = " << tPlusMin
+                << " - " << tPlusMax;
+        }
+        Info<< endl;
+        timeScaleLogged_ = true;
     }
 }
 
@@ -292,6 +549,151 @@ void Foam::forceModels::turbulentDispersion::turbulenceAt
 }
 
 
+Foam::vector Foam::forceModels::turbulentDispersion::wallNormal
+(
+    const particleState& s,
+    scalar& y,
+    label& tri
+) const
+{
+    // the particle's distance to the nearest wall and the direction away
+    // from it, from the gathered walls: the same on any number of ranks
+    // (meshWave's cell distances are not)
+    const pointIndexHit hit = wallSearch_->nearest(s.x, vector::uniform(GREAT));
+    const vector r = s.x - hit.hitPoint();
+    y = mag(r);
+    tri = hit.index();
+    if (y > SMALL)
+    {
+        return r/y;
+    }
+    return -walls_()[hit.index()].unitNormal(walls_().points());
+}
+
+
+void Foam::forceModels::turbulentDispersion::tooLong
+(
+    const particleState& s,
+    const scalar dt,
+    const scalar tWalk,
+    const scalar tau,
+    const string& detail
+) const
+{
+    FatalErrorInFunction
+        << "turbulentDispersion: particle " << s.row + 1 << " at " << s.x
+        << ": the coupling interval " << dt << " s is longer than the "
+        << detail << " and than " << maxIntervalPerRelaxation
+        << " of the particle's relaxation time " << tau << " s: the mean "
+        << "of the fluctuation over one interval (" << tWalk << " s to "
+        << "decorrelate) stands for it only while the particle barely "
+        << "responds within it. Allowed: a coupling interval <= "
+        << maxIntervalPerRelaxation*tau << " s (fewer DEM steps per CFD "
+        << "step, dem.coupling_every, or a shorter dem.dt)" << exit(FatalError);
+}
+
+
+Foam::vector Foam::forceModels::turbulentDispersion::stepLangevin
+(
+    const particleState& s,
+    const scalar dt
+)
+{
+    const label i = s.row;
+    scalar k, eps;
+    turbulenceAt(s, k, eps);
+    const bool interp = sigmaNInterp_.valid() && s.weight;
+    const scalar sn = max(interp ? sigmaNInterp_->interpolate(*s.weight) : sigmaN_()[s.cell], scalar(0));
+    const scalar st = max(interp ? sigmaTInterp_->interpolate(*s.weight) : sigmaT_()[s.cell], scalar(0));
+    const scalar tL = interp ? timeLInterp_->interpolate(*s.weight) : timeL_()[s.cell];
+    const vector gn = interp ? gradSigmaNInterp_->interpolate(*s.weight) : gradSigmaN_()[s.cell];
+    const vector gt = interp ? gradSigmaTInterp_->interpolate(*s.weight) : gradSigmaT_()[s.cell];
+    if (!(sn > 0) || !(tL > 0))
+    {
+        // no turbulence at the particle: it starts afresh where there is
+        uTurb_[i] = Zero;
+        tLeft_[i] = 0;
+        return Zero;
+    }
+    // the fluctuation's mean variance per component: the velocity scale the
+    // slip is compared with in the crossing of trajectories
+    const scalar sigma2 = (sqr(sn) + 2*sqr(st))/3;
+
+    // the frame: the wall normal and two tangents (anisotropic), or any
+    // (isotropic: every component alike)
+    vector n(1, 0, 0);
+    if (fluctuation_->nearWall())
+    {
+        scalar y;
+        label tri;
+        n = wallNormal(s, y, tri);
+    }
+    vector t1 = (mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0)) ^ n;
+    t1 /= mag(t1);
+    const vector t2 = n ^ t1;
+
+    double z[3];
+    dispersion::normalsOf(seed_, std::uint64_t(s.row + 1), std::uint64_t(eddies_[i]), z);
+    vector& w = uTurb_[i];
+    if (tLeft_[i] <= 0)
+    {
+        // the first interval (or afresh): the walk's stationary state
+        w = z[0]*n + z[1]*t1 + z[2]*t2;
+        tLeft_[i] = 1;
+    }
+    else
+    {
+        // the slip the particle had: the crossing of trajectories shortens
+        // the time scale it sees
+        const vector uPrev = sn*(w & n)*n + st*(w - (w & n)*n);
+        const scalar slip2 = magSqr(s.ur + uPrev);
+        const scalar T = tL/std::sqrt(1 + slip2/max(sigma2, VSMALL));
+        const scalar a = std::exp(-dt/T);
+        const scalar b = std::sqrt(max(1 - sqr(a), scalar(0)));
+        // the drift of each component: its spread's derivative along its
+        // own direction, integrated over the interval with the relaxation
+        const scalar drift = T*(1 - a);
+        // the wall-normal component's drift: its spread's gradient and, on
+        // a curved wall, the turning of the frame (sigma_n - sigma_t) div n
+        scalar curvature = 0;
+        if (fluctuation_->nearWall())
+        {
+            curvature = interp ? divNormalInterp_->interpolate(*s.weight) : divNormal_()[s.cell];
+        }
+        const scalar wn = a*(w & n) + drift*((gn & n) + (sn - st)*curvature) + b*z[0];
+        const scalar w1 = a*(w & t1) + drift*(gt & t1) + b*z[1];
+        const scalar w2 = a*(w & t2) + drift*(gt & t2) + b*z[2];
+        w = wn*n + w1*t1 + w2*t2;
+    }
+    eddies_[i] += 1;
+    ++nDrawn_;
+
+    // the value held over the interval: its share of the variance keeps the
+    // long-time dispersion the walk's own
+    const vector slipNow = s.ur + sn*(w & n)*n + st*(w - (w & n)*n);
+    const scalar T = tL/std::sqrt(1 + magSqr(slipNow)/max(sigma2, VSMALL));
+    shortest_ = min(shortest_, T);
+    const scalar x = dt/T;
+    if (x > 1)
+    {
+        const scalar nu = s.muF/rhoF_;
+        const scalar Re = mag(slipNow)*s.d/nu;
+        const scalar tau = rhoP_*sqr(s.d)/(18*s.muF*(1 + 0.15*std::pow(Re, 0.687)));
+        if (dt > maxIntervalPerRelaxation*tau)
+        {
+            OStringStream detail;
+            detail << "time scale of the liquid velocity it sees " << T
+                << " s (Lagrangian " << tL << " s; k " << k << " m2/s2, "
+                << "slip " << mag(slipNow) << " m/s)";
+            tooLong(s, dt, T, tau, detail.str());
+        }
+        ++nAveraged_;
+    }
+    const scalar share = std::sqrt(heldShare(x));
+    return share*(sn*(w & n)*n + st*(w - (w & n)*n));
+}
+
+
 void Foam::forceModels::turbulentDispersion::draw
 (
     const particleState& s,
@@ -310,37 +712,26 @@ void Foam::forceModels::turbulentDispersion::draw
     }
     const scalar nu = s.muF/rhoF_;
 
-    // the wall-normal direction and y+ (anisotropic): the cell's distance
-    // moved to the particle along the wall normal
+    // the wall-normal direction and y+ (anisotropic)
     vector n(1, 0, 0);
     scalar yPlus = GREAT;
+    scalar uTau = 0;
     if (fluctuation_->nearWall())
     {
-        // the particle's distance to the nearest wall and the direction
-        // away from it, from the gathered walls: the same on any number of
-        // ranks (meshWave's cell distances are not)
-        const pointIndexHit hit = wallSearch_->nearest(s.x, vector::uniform(GREAT));
-        vector r = s.x - hit.hitPoint();
-        const scalar y = mag(r);
-        if (y > SMALL)
-        {
-            n = r/y;
-        }
-        else
-        {
-            n = -walls_()[hit.index()].unitNormal(walls_().points());
-        }
+        scalar y;
+        label tri;
+        n = wallNormal(s, y, tri);
         // y+ of the wall shear at the nearest wall face; where the wall
         // shear vanishes (separation, reattachment) the turbulence's own
         // scale C_mu^(1/4) k^(1/2) takes over (the larger of the two: in an
         // attached boundary layer the two agree in the log layer, and the
         // wall-shear one is the larger in the viscous sublayer, where k
         // falls as y^2)
-        const scalar uTau = uTauTri_[hit.index()];
-        yPlus = max(uTau, std::pow(Cmu, 0.25)*std::sqrt(k))*y/nu;
+        uTau = max(uTauTri_[tri], std::pow(Cmu, 0.25)*std::sqrt(k));
+        yPlus = uTau*y/nu;
     }
     scalar sn, st;
-    fluctuation_->rms(k, yPlus, sn, st);
+    fluctuation_->rms(k, yPlus, uTau, sn, st);
     // an orthonormal pair across n
     vector t1 = (mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0)) ^ n;
     t1 /= mag(t1);
@@ -359,19 +750,12 @@ void Foam::forceModels::turbulentDispersion::draw
     const scalar tInt = min(tEddy, tCross);
     if (tInt < dt && dt > maxIntervalPerRelaxation*tau)
     {
-        FatalErrorInFunction
-            << "turbulentDispersion: particle " << s.row + 1 << " at " << s.x
-            << ": the coupling interval " << dt << " s is longer than the "
-            << "eddy-particle interaction time " << tInt << " s (eddy lifetime "
+        OStringStream detail;
+        detail << "eddy-particle interaction time " << tInt << " s (eddy lifetime "
             << tEddy << " s, crossing time " << tCross << " s; k " << k
             << " m2/s2, epsilon " << eps << " m2/s3, slip " << slip
-            << " m/s, y+ " << yPlus << ") and than " << maxIntervalPerRelaxation
-            << " of the particle's relaxation time " << tau << " s: the mean "
-            << "of the eddies it meets within one interval stands for them "
-            << "only while the particle barely responds within it. Allowed: a "
-            << "coupling interval <= " << maxIntervalPerRelaxation*tau
-            << " s (fewer DEM steps per CFD step, dem.coupling_every, or a "
-            << "shorter dem.dt)" << exit(FatalError);
+            << " m/s, y+ " << yPlus << ")";
+        tooLong(s, dt, tInt, tau, detail.str());
     }
     if (tInt < dt)
     {
@@ -407,6 +791,10 @@ Foam::vector Foam::forceModels::turbulentDispersion::fluctuation
     }
     grow(s.row + 1);
     const scalar dt = mesh_.time().deltaTValue();
+    if (langevin_)
+    {
+        return stepLangevin(s, dt);
+    }
     if (tLeft_[s.row] <= 0)
     {
         draw(s, dt);
@@ -450,10 +838,20 @@ void Foam::forceModels::turbulentDispersion::writeState(const fileName& file) co
     reduce(averaged, sumOp<label>());
     scalar shortest = shortest_;
     reduce(shortest, minOp<scalar>());
-    Info<< "turbulentDispersion: " << drawn << " eddies drawn so far, "
-        << averaged << " of them crossed within one coupling interval "
-        << "(averaged over it), the shortest interaction time " << shortest
-        << " s" << endl;
+    if (langevin_)
+    {
+        Info<< "turbulentDispersion: " << drawn << " Langevin steps so far, "
+            << averaged << " of them longer than the time scale seen "
+            << "(averaged over the interval), the shortest time scale "
+            << shortest << " s" << endl;
+    }
+    else
+    {
+        Info<< "turbulentDispersion: " << drawn << " eddies drawn so far, "
+            << averaged << " of them crossed within one coupling interval "
+            << "(averaged over it), the shortest interaction time " << shortest
+            << " s" << endl;
+    }
     if (!Pstream::master())
     {
         return;
