@@ -583,7 +583,7 @@ void Foam::forceModels::turbulentDispersion::tooLong
     FatalErrorInFunction
         << "turbulentDispersion: particle " << s.row + 1 << " at " << s.x
         << ": the coupling interval " << dt << " s is longer than the "
-        << detail << " and than " << maxIntervalPerRelaxation
+        << detail.c_str() << " and than " << maxIntervalPerRelaxation
         << " of the particle's relaxation time " << tau << " s: the mean "
         << "of the fluctuation over one interval (" << tWalk << " s to "
         << "decorrelate) stands for it only while the particle barely "
@@ -753,8 +753,12 @@ void Foam::forceModels::turbulentDispersion::draw
         OStringStream detail;
         detail << "eddy-particle interaction time " << tInt << " s (eddy lifetime "
             << tEddy << " s, crossing time " << tCross << " s; k " << k
-            << " m2/s2, epsilon " << eps << " m2/s3, slip " << slip
-            << " m/s, y+ " << yPlus << ")";
+            << " m2/s2, epsilon " << eps << " m2/s3, slip " << slip << " m/s";
+        if (fluctuation_->nearWall())
+        {
+            detail << ", y+ " << yPlus;
+        }
+        detail << ")";
         tooLong(s, dt, tInt, tau, detail.str());
     }
     if (tInt < dt)
