@@ -15,7 +15,7 @@ measured side by side in one run, the variants interleaved over --repeats (media
 <= 1.5, <= 1.2).
 
     .venv/bin/python bench/bench_coupling.py [--preset medium] [--steps 50] [--repeats 3] [--variants a,b]
-        [--out runs/bench-coupling]
+        [--out runs/bench-coupling] [--flow-cache DIR]
     (make bench [BENCH_ARGS="--variants coupled-10k --repeats 5"])
 """
 
@@ -37,6 +37,7 @@ from contraction.casegen.render import render_text  # noqa: E402
 from contraction.config.caseconfig import Case, load_case  # noqa: E402
 from contraction.steps.coupled import prepare_coupled, run_coupled  # noqa: E402
 from contraction.steps.dem import render_dem  # noqa: E402
+from contraction.steps.flowcache import take_flow  # noqa: E402
 from contraction.steps.flowcase import prepare_flow, solve_flow  # noqa: E402
 from contraction.steps.foamrun import foam_env, run_foam, set_dict_entry  # noqa: E402
 
@@ -61,6 +62,9 @@ def parse_args() -> argparse.Namespace:
                     help=f"comma-separated subset of {', '.join(VARIANTS)} (default all; coupled-10k brings "
                          "LIGGGHTS alone)")
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench-coupling")
+    ap.add_argument("--flow-cache", type=Path, default=None,
+                    help="a flow cache (a study's flows/) to take the steady flow from, or compute it into, instead "
+                         "of computing it in OUT (the flow is not timed)")
     ap.add_argument("--publish", action="store_true",
                     help="also write the table into docs/results/bench-coupling.md, stamped with the commit (make bench)")
     args = ap.parse_args()
@@ -83,13 +87,17 @@ def bench_case(preset: str, steps: int) -> Case:
     return load_case(ROOT / "cases/contraction/case.toml", overrides)
 
 
-def base_flow(case: Case, base: Path, preset: str) -> int:
-    """The steady flow every variant starts from (computed once into ``base``); returns its cells."""
+def base_flow(case: Case, base: Path, preset: str, cache: Path | None = None) -> int:
+    """The steady flow every variant starts from (computed once into ``base``, or taken from the flow cache
+    ``cache``); returns its cells."""
     if not (base / "flow" / "flow-summary.json").is_file():
         shutil.rmtree(base, ignore_errors=True)
-        print(f"steady flow on the {preset} mesh ...", flush=True)
-        prepare_flow(case, base)
-        solve_flow(case, base)
+        if cache is not None:
+            take_flow(case, base, cache.resolve())
+        else:
+            print(f"steady flow on the {preset} mesh ...", flush=True)
+            prepare_flow(case, base)
+            solve_flow(case, base)
     return json.loads((base / "flow" / "flow-summary.json").read_text())["cells"]
 
 
@@ -207,7 +215,7 @@ def main() -> int:
         source = started("bench-coupling")
     case = bench_case(args.preset, args.steps)
     base = args.out / "flow-base"
-    cells = base_flow(case, base, args.preset)
+    cells = base_flow(case, base, args.preset, args.flow_cache)
     n_dem = args.steps * case.dem.dem.coupling_every
     particles = lattice_particles(args.particles, case.geometry.D1, case.dem.particles.d, 0.02,
                                   case.flow.inlet_velocity)
