@@ -240,13 +240,18 @@ void Foam::forceModels::turbulentDispersion::updateLangevinFields()
         }
         // the walls' curvature div(n): n of the cells, the inward normal on
         // the walls (the walls do not move: once)
-        volVectorField nField
+        wallNormalInterp_.clear();
+        wallNormal_ = tmp<volVectorField>
         (
-            IOobject("dispersion:wallNormal", mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
-            mesh_,
-            dimensionedVector("zero", dimless, Zero),
-            cellFieldTypes()
+            new volVectorField
+            (
+                IOobject("dispersion:wallNormal", mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+                mesh_,
+                dimensionedVector("zero", dimless, Zero),
+                cellFieldTypes()
+            )
         );
+        volVectorField& nField = wallNormal_.ref();
         nField.primitiveFieldRef() = cellWallNormal_;
         forAll(mesh_.boundary(), patchi)
         {
@@ -270,6 +275,7 @@ void Foam::forceModels::turbulentDispersion::updateLangevinFields()
         if (interpolate_)
         {
             divNormalInterp_.reset(new interpolationCellPoint<scalar>(divNormal_()));
+            wallNormalInterp_.reset(new interpolationCellPoint<vector>(wallNormal_()));
         }
     }
 
@@ -619,14 +625,17 @@ Foam::vector Foam::forceModels::turbulentDispersion::stepLangevin
     // slip is compared with in the crossing of trajectories
     const scalar sigma2 = (sqr(sn) + 2*sqr(st))/3;
 
-    // the frame: the wall normal and two tangents (anisotropic), or any
-    // (isotropic: every component alike)
+    // the frame: the wall normal and two tangents (anisotropic: the cells'
+    // wall normal read at the particle, the field div(n) is made of), or
+    // any (isotropic: every component alike)
     vector n(1, 0, 0);
     if (fluctuation_->nearWall())
     {
-        scalar y;
-        label tri;
-        n = wallNormal(s, y, tri);
+        const vector nn = interp ? wallNormalInterp_->interpolate(*s.weight) : wallNormal_()[s.cell];
+        if (mag(nn) > SMALL)
+        {
+            n = nn/mag(nn);
+        }
     }
     vector t1 = (mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0)) ^ n;
     t1 /= mag(t1);

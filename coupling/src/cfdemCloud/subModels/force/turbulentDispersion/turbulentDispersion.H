@@ -161,7 +161,12 @@ class turbulentDispersion
         //- The divergence of the wall normal (the walls' curvature, -1/r in
         //  a pipe) [1/m]
         tmp<volScalarField> divNormal_;
+        //- The wall normal of the cells (away from the nearest wall; on the
+        //  walls the inward face normal): read at the particle, the frame of
+        //  the Langevin walk without a search per particle and step
+        tmp<volVectorField> wallNormal_;
         autoPtr<interpolationCellPoint<scalar>> sigmaNInterp_, sigmaTInterp_, timeLInterp_, divNormalInterp_;
+        autoPtr<interpolationCellPoint<vector>> wallNormalInterp_;
         autoPtr<interpolationCellPoint<vector>> gradSigmaNInterp_, gradSigmaTInterp_;
         //- The nearest gathered wall triangle of each cell centre and its
         //  distance [m] (the walls do not move: found once)
