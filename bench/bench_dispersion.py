@@ -37,8 +37,10 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--preset", default="coarse", choices=["coarse", "medium", "fine"])
     ap.add_argument("--velocity", type=float, default=3.5,
                     help="inlet velocity in m/s (default 3.5: the most eddies; allowed 0.5 to 10)")
-    ap.add_argument("--end-time", type=float, default=0.03,
-                    help="simulated coupled time in s (default 0.03; allowed 0.005 to 1)")
+    ap.add_argument("--end-time", type=float, default=0.2,
+                    help="simulated coupled time in s (default 0.2, a member's own: the case file's dem.end_time; "
+                         "the model's one-time set-up, ~0.8 s of cell fields on the coarse mesh, is part of it; "
+                         "allowed 0.005 to 1)")
     ap.add_argument("--repeats", type=int, default=3, help="interleaved repeats (medians reported; default 3)")
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench-dispersion")
     ap.add_argument("--flow-cache", type=Path, default=None,

@@ -5,6 +5,7 @@
 #include "fvcGrad.H"
 #include "fvcSurfaceIntegrate.H"
 #include "linear.H"
+#include <chrono>
 #include "OFstream.H"
 #include "IFstream.H"
 #include "IOmanip.H"
@@ -205,6 +206,7 @@ Foam::forceModels::turbulentDispersion::cellField
 
 void Foam::forceModels::turbulentDispersion::updateLangevinFields()
 {
+    const auto tStart = std::chrono::steady_clock::now();
     if (!mesh_.foundObject<volScalarField>("nut") || (fluctuation_->nearWall() && !mesh_.foundObject<volScalarField>("nu")))
     {
         FatalErrorInFunction
@@ -230,9 +232,25 @@ void Foam::forceModels::turbulentDispersion::updateLangevinFields()
         cellWallTri_.setSize(mesh_.nCells());
         cellWallDistance_.setSize(mesh_.nCells());
         cellWallNormal_.setSize(mesh_.nCells());
+        const triSurface& walls = walls_();
         forAll(C, c)
         {
-            const pointIndexHit hit = wallSearch_->nearest(C[c], vector::uniform(GREAT));
+            // the exact nearest wall point; the search starts from the
+            // distance to the previous cell's nearest triangle (cells next to
+            // each other in memory mostly are in space): a tight bound that
+            // prunes the octree, and exact all the same
+            pointIndexHit hit;
+            if (c > 0)
+            {
+                const label prev = cellWallTri_[c - 1];
+                const scalar bound =
+                    mag(C[c] - walls[prev].tri(walls.points()).nearestPoint(C[c]).rawPoint());
+                hit = wallSearch_->nearest(C[c], vector(2*(bound*(1 + 1e-9) + VSMALL), 0, 0));
+            }
+            if (!hit.hit())
+            {
+                hit = wallSearch_->nearest(C[c], vector::uniform(GREAT));
+            }
             cellWallTri_[c] = hit.index();
             const vector r = C[c] - hit.hitPoint();
             cellWallDistance_[c] = mag(r);
@@ -370,7 +388,8 @@ void Foam::forceModels::turbulentDispersion::updateLangevinFields()
     {
         reduce(tPlusMin, minOp<scalar>());
         reduce(tPlusMax, maxOp<scalar>());
-        Info<< "turbulentDispersion langevin: Sc_t " << schmidt_
+        const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
+        Info<< "turbulentDispersion langevin: its cell fields in " << took << " s; Sc_t " << schmidt_
             << ", Lagrangian time scale T_L = " << gMin(timeL_().primitiveField())
             << " - " << gMax(timeL_().primitiveField()) << " s";
         if (tPlusMax > 0)
