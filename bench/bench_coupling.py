@@ -54,6 +54,8 @@ BENCH_INPUT = ROOT / "liggghts-input" / "bench" / "in.bench"
 
 def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--case", type=Path, default=ROOT / "cases" / "contraction" / "case.toml",
+                    help="the case file (default: the shipped one)")
     ap.add_argument("--preset", default="medium", choices=["coarse", "medium", "fine"])
     ap.add_argument("--steps", type=int, default=50, help="CFD steps of every run")
     ap.add_argument("--particles", type=int, default=10_000)
@@ -77,14 +79,14 @@ def parse_args() -> argparse.Namespace:
     return args
 
 
-def bench_case(preset: str, steps: int) -> Case:
-    """The default case, two-way, on ``preset``, running ``steps`` CFD steps."""
+def bench_case(preset: str, steps: int, case_file: Path = ROOT / "cases" / "contraction" / "case.toml") -> Case:
+    """The case (the shipped one by default), two-way, on ``preset``, running ``steps`` CFD steps."""
     overrides = [f"mesh.preset={preset}", "coupling.mode=twoWay", "release.distance=0.1"]
-    case0 = load_case(ROOT / "cases/contraction/case.toml", overrides)
+    case0 = load_case(case_file, overrides)
     assert case0.dem is not None
     cfd_dt = case0.dem.dem.dt * case0.dem.dem.coupling_every
     overrides += [f"dem.end_time={steps * cfd_dt!r}", f"dem.write_every={10 * steps * case0.dem.dem.coupling_every}"]
-    return load_case(ROOT / "cases/contraction/case.toml", overrides)
+    return load_case(case_file, overrides)
 
 
 def base_flow(case: Case, base: Path, preset: str, cache: Path | None = None) -> int:
@@ -213,7 +215,7 @@ def main() -> int:
     if args.publish:
         from contraction.results import started
         source = started("bench-coupling")
-    case = bench_case(args.preset, args.steps)
+    case = bench_case(args.preset, args.steps, args.case)
     base = args.out / "flow-base"
     cells = base_flow(case, base, args.preset, args.flow_cache)
     n_dem = args.steps * case.dem.dem.coupling_every

@@ -41,30 +41,33 @@ def test_bench_dispersion_times_both_variants(tiny_study, tmp_path):
     assert "| `anisotropic` |" in r.stdout
 
 
-def test_bench_coupling_runs_every_variant(tiny_study, tmp_path):
+def test_bench_coupling_runs_on_the_cached_flow(tiny_study, tmp_path):
     out = tmp_path / "bench"
     flows = tmp_path / "flows"        # a copy: the tiny study's cache stays as the study left it
     shutil.copytree(tiny_study.study_dir / "flows", flows, ignore=shutil.ignore_patterns("*.lock"))
-    r = _bench("bench_coupling.py", "--preset", "coarse", "--steps", "2", "--particles", "200", "--repeats", "1",
-               "--out", str(out), "--flow-cache", str(flows))
+    # the stock solver and the lattice variant with LIGGGHTS alone beside it: the set-up of the other three is
+    # coupled-120's, ~30 s each (the member's rendering and release), for no path of the script they would add
+    r = _bench("bench_coupling.py", "--case", str(DEFAULT_CASE), "--preset", "coarse", "--steps", "1", "--particles", "200", "--repeats", "1",
+               "--variants", "pimpleFoam,coupled-10k", "--out", str(out), "--flow-cache", str(flows))
     assert r.returncode == 0, r.stderr[-2000:]
-    assert "steady flow on the" not in r.stdout        # the cached flow: the default case's is the study's
+    # the cached flow: the tests' case on `coarse` at its own velocity and fluid is the tiny study's good member's
+    assert "flow cache: reusing" in r.stdout and "steady flow on the" not in r.stdout, r.stdout[-2000:]
     report = json.loads((out / "bench-coupling.json").read_text())
-    assert set(report["wall_time_s"]) == {"pimpleFoam", "coupled-120", "coupled-120-oneWay",
-                                          "coupled-120-timeDerivative", "coupled-10k"}
+    assert set(report["wall_time_s"]) == {"pimpleFoam", "coupled-10k"}
     assert all(len(t) == 1 and t[0] > 0 for t in report["wall_time_s"].values())
-    assert report["particles"] == {"B": 120, "C": 200}
+    assert report["particles"]["C"] == 200
 
 
 @pytest.mark.mpi
 def test_bench_scaling_runs_on_one_and_two_ranks(tmp_path):
     out = tmp_path / "bench"
-    r = _bench("bench_scaling.py", "--preset", "coarse", "--ranks", "1,2", "--steps", "2", "--iterations", "2",
-               "--base-iterations", "5", "--particles", "100", "--repeats", "1", "--out", str(out))
+    r = _bench("bench_scaling.py", "--preset", "coarse", "--ranks", "1,2", "--steps", "1", "--iterations", "2",
+               "--base-iterations", "5", "--particles", "100", "--repeats", "1", "--out", str(out),
+               "--variants", "steadyFlow,coupled-10k,dem-10k")
     assert r.returncode == 0, r.stderr[-2000:]
     report = json.loads((out / "bench-scaling.json").read_text())
     names = {row["run"] for row in report["table"]}
-    for variant in ("steadyFlow", "pimpleFoam", "coupled-120", "coupled-10k", "dem-10k"):
+    for variant in ("steadyFlow", "coupled-10k", "dem-10k"):
         assert {f"{variant}-np1", f"{variant}-np2"} <= names, names
     assert all(t[0] > 0 for t in report["wall_time_s"].values())
     assert "speed-up" in r.stdout

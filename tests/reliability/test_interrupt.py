@@ -87,11 +87,13 @@ def test_interrupted_meshing_is_not_a_sudden_death(tmp_path):
     gmsh returns, and the command ends by it with its one line; before, it vanished without a word, or printed a
     traceback."""
     proc = subprocess.Popen([sys.executable, "-m", "contraction.cli", "mesh", str(DEFAULT_CASE), "--out",
-                             str(tmp_path / "mesh"), "--set", "mesh.preset=medium"], cwd=ROOT, stdout=subprocess.PIPE,
+                             str(tmp_path / "mesh"), "--set", "mesh.preset=fine"], cwd=ROOT, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, stdin=subprocess.DEVNULL, start_new_session=True)
     try:
-        time.sleep(3.0)                     # start-up ~0.6 s, then gmsh meshes the medium preset for ~10 s
-        assert proc.poll() is None, "the meshing ended before it could be interrupted"
+        # start-up ~0.6 s, then gmsh meshes the fine preset for ~10 - 15 s (the medium one now takes under 3 s
+        # into a tmpfs, too short to be caught meshing)
+        time.sleep(3.0)
+        assert proc.poll() is None, "the meshing ended before it could be interrupted: " + proc.stderr.read()
         os.kill(proc.pid, signal.SIGTERM)
         _, err = proc.communicate(timeout=120)
     finally:
