@@ -27,14 +27,17 @@ CLOSE = ["t_on", "t_off", "x", "y", "z", "vx_in", "vy_in", "vz_in", "vx_out", "v
 
 
 def _complete_writes(run_dir: Path) -> list[float]:
-    """Coupled write times > 0 with both the OpenFOAM fields and the LIGGGHTS restart on disk."""
+    """Coupled write times > 0 complete on disk: the OpenFOAM fields, the LIGGGHTS restart and the cloud's
+    forces.<t>, the write's last file (a kill between the restart and it leaves a write a resume must skip)."""
     out = []
+    restart = run_dir / "DEM" / "restart"
     for t in (run_dir / "CFD").iterdir() if (run_dir / "CFD").is_dir() else []:
         try:
             tv = float(t.name)
         except ValueError:
             continue
-        if tv > 0 and (t / "U").is_file() and (run_dir / "DEM" / "restart" / f"liggghts.restart.{t.name}").is_file():
+        if (tv > 0 and (t / "U").is_file() and (restart / f"liggghts.restart.{t.name}").is_file()
+                and (restart / f"forces.{t.name}").is_file()):
             out.append(tv)
     return sorted(out)
 

@@ -115,7 +115,9 @@ def solution_times(case: Case, cfd: Path) -> list[Path]:
 
 
 def resume_time(case: Case, run_dir: Path) -> str | None:
-    """The latest write of an interrupted run with its DEM restart and DEM forces complete, or None."""
+    """The latest complete write of an interrupted run, or None: its fields, its DEM restart and its forces.<t>,
+    which the cloud writes last (after the LIGGGHTS restart, the per-atom forces and the force models' state) and
+    renames into place, so a run killed while writing resumes from the write before."""
     if case.coupling.exchange != "twoWayMPI":
         return None                      # twoWayFiles runs start over
     restart = run_dir / "DEM" / "restart"

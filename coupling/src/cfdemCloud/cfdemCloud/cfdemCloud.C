@@ -541,8 +541,10 @@ void Foam::cfdemCloud::write()
     const Time& runTime = mesh_.time();
     if (runTime.writeTime())
     {
+        // forces.<time> last, written whole (renamed into place): its presence
+        // marks the write complete, the one a resume may start from; a run
+        // killed before it resumes from the write before
         exchange_->writeRestart(restart_.dir()/("liggghts.restart." + runTime.timeName()));
-        restart_.write(nDemSteps_, K_, uf_, fExplicit_);
         for (const forceModel& model : forces_)
         {
             if (!model.stateName().empty())
@@ -550,6 +552,7 @@ void Foam::cfdemCloud::write()
                 model.writeState(restart_.dir()/(model.stateName() + "." + runTime.timeName()));
             }
         }
+        restart_.write(nDemSteps_, K_, uf_, fExplicit_);
     }
 }
 
