@@ -95,9 +95,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("dispersion-validation", help="validate turbulentDispersion in homogeneous turbulence",
                        description="Runs tracers through a box of frozen homogeneous turbulence (uniform k and "
                                    "omega, no mean flow) with couplingFoam and compares their long-time dispersion "
-                                   "coefficient with the one Taylor's theorem gives for the model's eddies "
+                                   "coefficient with the one Taylor's theorem gives for the model's eddies, "
+                                   "then heavy particles drifting through it at 1 and 3 times the fluctuation's "
+                                   "rms against Csanady's (1963) crossing-trajectory reduction, a finding "
                                    "(docs/validation.md); writes OUT/taylor.csv, OUT/taylor.json and OUT/runs/ "
-                                   "(16^3 tracers over 4 s: about 1 min). Exits 1 when D is more than 5 % off.")
+                                   "(16^3 particles, 4 s and 2 s: about 4 min). Exits 1 when the tracers' D is "
+                                   "more than 5 % off.")
     p.add_argument("--out", type=Path, required=True, help="output folder (created)")
     p.add_argument("--particles-per-side", type=int, default=16,
                    help="tracers on an N^3 lattice (default 16; allowed: 2 to 40)")
@@ -249,6 +252,10 @@ def _command(args) -> int:
             print(f"dispersion-validation ({walk}): D = {w['D_mean']:.4g} m2/s against Taylor's "
                   f"{w['reference']:.4g} m2/s ({100 * w['rel_error']:+.1f} %, allowed +-{100 * w['tolerance']:.0f} "
                   f"%): {'passed' if w['passed'] else 'FAILED'}")
+        for c in r["csanady"]:
+            print(f"dispersion-validation ({c['walk']}, heavy, v_t/sigma {c['drift_ratio']:.2f}): D / D_0 along "
+                  f"the drift {c['along']:.3f} (Csanady {c['csanady_along']:.3f}), across {c['across']:.3f} "
+                  f"(Csanady {c['csanady_across']:.3f})")
         print(f"dispersion-validation: {args.out / 'taylor.csv'}")
         return 0 if r["passed"] else 1
     if args.command == "deposition-validation":

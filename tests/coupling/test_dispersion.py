@@ -148,9 +148,10 @@ def test_a_killed_run_resumes_with_its_eddies(runs, flows, tmp_path):
     deadline = time.monotonic() + 600
     state = run / "DEM/restart/dispersion.0.005"
     try:
+        # the write complete: forces.<t> is its last file (the resume point, contraction.steps.coupled)
         while time.monotonic() < deadline and proc.poll() is None and not (
                 state.is_file() and (run / "DEM/restart/liggghts.restart.0.005").is_file()
-                and (run / "CFD/0.005/U").is_file()):
+                and (run / "CFD/0.005/U").is_file() and (run / "DEM/restart/forces.0.005").is_file()):
             time.sleep(0.05)
     finally:
         if proc.poll() is None:
@@ -234,3 +235,29 @@ def test_tracers_in_homogeneous_turbulence_disperse_as_taylor_says(tmp_path, wal
     assert abs(r["rel_error"]) < 0.1, r
     log = (tmp_path / "box" / "CFD" / "log.couplingFoam").read_text()
     assert f"turbulentDispersion(isotropic, {walk})" in log
+
+
+@pytest.mark.parametrize("walk, crossing", [("eddyInteraction", "magnitude"), ("langevin", "magnitude"),
+                                             ("langevin", "directional")])
+def test_heavy_particles_drifting_through_the_eddies_disperse_as_their_walk_defines(tmp_path, walk, crossing):
+    # the short version of the crossing-trajectory runs of `make validate-dispersion` (v_t = 3 sigma, 512
+    # particles, 1 s): the Langevin walk with the directional crossing relaxes with T / sqrt(1 + r^2) along the
+    # slip and T / sqrt(1 + 4 r^2) across it, Csanady's D_0 / sqrt(10) and D_0 / sqrt(37); with the magnitude
+    # crossing with the first both ways; the discrete walk's crossing time needs L_e < tau_p |u_r| (here 163 um
+    # against 7 um): its D stays D_0
+    from contraction.validation.dispersion import TaylorSpec, csanady_ratios, run_csanady
+    assert csanady_ratios(3.0) == pytest.approx((1 / np.sqrt(10), 1 / np.sqrt(37)), rel=1e-12)
+    r = run_csanady(TaylorSpec(n_side=8, end_time=1.0, walk=walk, crossing=crossing), 3.0, tmp_path / "box")
+    assert r["particles"] == 512
+    assert r["drift_ratio"] == pytest.approx(3.0, rel=0.01)        # the measured settling, drag and buoyancy
+    q = r["drift_ratio"] ** 2
+    if walk == "eddyInteraction":
+        expected = {"along": 1.0, "across": 1.0}
+    else:
+        expected = {"along": 1 / np.sqrt(1 + q),
+                    "across": 1 / np.sqrt(1 + (4 if crossing == "directional" else 1) * q)}
+    log = (tmp_path / "box" / "CFD" / "log.couplingFoam").read_text()
+    assert ("directional crossing" in log) == (crossing == "directional" and walk == "langevin")
+    for side in ("along", "across"):
+        assert r[f"own_{side}"] == pytest.approx(expected[side], rel=1e-12)
+        assert r[side] == pytest.approx(expected[side], rel=0.12), (side, r[side], expected[side])

@@ -163,7 +163,8 @@ DEPOSIT_MODELS = ("centre", "divided")              # what `diffused` spreads
 DDT_ALPHA_FORMS = ("particleFlux", "timeDerivative")   # the continuity source d(alpha)/dt (Eq. 28)
 DATA_EXCHANGES = ("twoWayMPI", "twoWayFiles")
 #: the liquid's turbulent fluctuations on the particles (the force model turbulentDispersion): none, the discrete
-#: random walk of Gosman & Ioannides (1983), or the same with the near-wall wall-normal rms of channel DNS
+#: random walk of Gosman & Ioannides (1983) on the RAS k (isotropic), or the drift-corrected Langevin walk whose
+#: inner layer takes the rms of channel DNS in wall units (anisotropic; docs/model.md)
 TURBULENT_DISPERSIONS = ("none", "isotropic", "anisotropic")
 
 

@@ -19,8 +19,10 @@ def require_choice(case: str, name: str, value: str, allowed: Sequence[str]) -> 
 
 
 #: the turbulentDispersion coefficients of a box that does not list the model (couplingProperties holds them)
-NO_DISPERSION = {"dispersion_fluctuation": "isotropic", "dispersion_walk": "eddyInteraction", "dispersion_seed": 1,
-                 "dem_density": 1000.0}
+NO_DISPERSION = {"dispersion_fluctuation": "isotropic", "dispersion_walk": "eddyInteraction",
+                 "dispersion_crossing": "magnitude", "dispersion_seed": 1, "dem_density": 1000.0}
+#: the Langevin walk's crossing of trajectories (turbulentDispersionCoeffs crossing, docs/model.md)
+CROSSINGS = ("magnitude", "directional")
 #: the walk each fluctuation takes by default (the C++ model's defaults, docs/model.md): the validations name it
 WALK_OF = {"isotropic": "eddyInteraction", "anisotropic": "langevin"}
 #: the box's patches the flux and pressure records read, and no event recorders (the deposition pipe sets its own)

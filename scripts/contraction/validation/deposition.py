@@ -36,7 +36,7 @@ from ..casegen.wall_stl import triangle_normals_areas
 from ..config.demconfig import MAX_RAYLEIGH_FRACTION
 from ..files import atomic_path, atomic_write_json
 from ..steps.foamrun import run_foam
-from .coupled_box import BOX_PATCHES, NO_DISPERSION, WALK_OF
+from .coupled_box import BOX_PATCHES, CROSSINGS, NO_DISPERSION, WALK_OF, require_choice
 
 FLUCTUATIONS = ("anisotropic", "isotropic")
 #: the share of the Rayleigh time the DEM step is given (the coupling's check allows MAX_RAYLEIGH_FRACTION)
@@ -93,6 +93,7 @@ class DepositionSpec:
     seed: int = 1
     np: int = 1
     well_mixed: bool = True          # also run the well-mixed check (tracers, anisotropic)
+    crossing: str = "magnitude"      # the Langevin walk's crossing of trajectories (CROSSINGS)
 
     def __post_init__(self) -> None:
         if not self.tau_plus or min(self.tau_plus) <= 0:
@@ -103,6 +104,7 @@ class DepositionSpec:
                              f"{', '.join(FLUCTUATIONS)}")
         if self.particles < 10:
             raise ValueError(f"deposition validation: particles = {self.particles}; allowed: >= 10")
+        require_choice("deposition validation", "crossing", self.crossing, CROSSINGS)
         if not self.duration_plus >= 10:
             raise ValueError(f"deposition validation: duration_plus = {self.duration_plus}; allowed: >= 10")
 
@@ -292,7 +294,8 @@ def prepare_size_case(spec: DepositionSpec, run: SizeRun, fluctuation: str, flow
         "alpha_min": 0.2, "vf_deposit": "divided", "vf_bandwidth": 3 * run.d, "ddt_alpha": "particleFlux",
         "drag_model": "SchillerNaumann", "interpolation": "true",
         "force_models": "(drag Archimedes turbulentDispersion)", "added_mass": 0.0, "dem_density": spec.rho_p,
-        "dispersion_fluctuation": fluctuation, "dispersion_walk": WALK_OF[fluctuation], "dispersion_seed": spec.seed,
+        "dispersion_fluctuation": fluctuation, "dispersion_walk": WALK_OF[fluctuation],
+        "dispersion_crossing": spec.crossing, "dispersion_seed": spec.seed,
         "rho_fluid": p.rho_f,
         "gz": spec.g, "youngs_modulus": run.youngs_modulus, "poisson_ratio": POISSON, "rho_particle": spec.rho_p,
         "d_min": run.d, "max_rayleigh_fraction": MAX_RAYLEIGH_FRACTION,

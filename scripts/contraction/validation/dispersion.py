@@ -18,6 +18,17 @@ every coupling interval dt (w_{j+1} = a w_j + sqrt(1 - a^2) z, a = exp(-dt/T)) a
 sqrt(c), c = tanh(x/2) / (x/2) with x = dt / T. The held values correlate as a^|j| with variance c sigma^2, so
 the displacement over n intervals has the variance n dt^2 c sigma^2 (1 + a) / (1 - a) for large n, and
 D = c sigma^2 dt (1 + a) / (2 (1 - a)) = sigma^2 T: Taylor's value of an exponential autocorrelation, at any dt.
+
+Heavy particles drifting through the eddies (the crossing of trajectories): gravity gives them a terminal velocity
+v_t = r sigma through the same box, their relaxation time still << T. Csanady (1963, J. Atmos. Sci. 20, 201) has
+their long-time dispersion coefficient fall to D_0 / sqrt(1 + beta^2 r^2) along the drift and to
+D_0 / sqrt(1 + 4 beta^2 r^2) across it (the continuity effect: the transverse autocorrelation of the liquid
+velocity has a negative loop), beta = 1 here. The Langevin walk with `crossing directional` relaxes along the
+slip it sees with T / sqrt(1 + r^2) and across it with T / sqrt(1 + 4 r^2), r = |u_r| / sigma: Csanady's ratios by
+its definition; with `crossing magnitude` (its default) every component relaxes with the first: Csanady's along,
+1 / sqrt(1 + r^2) across. The discrete walk's crossing time -tau_p ln(1 - L_e / (tau_p |u_r|)) exists only for
+L_e < tau_p |u_r|: these particles never cross an eddy and keep D_0. All are measured against Csanady's (a finding,
+not an acceptance).
 """
 
 from __future__ import annotations
@@ -26,12 +37,13 @@ import csv
 import math
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 
 from ..files import atomic_path, atomic_write_json
 from ..steps.foamrun import run_foam
-from .coupled_box import prepare_box_case
+from .coupled_box import CROSSINGS, prepare_box_case, require_choice
 
 C_MU = 0.09
 
@@ -47,6 +59,7 @@ class TaylorSpec:
     g: float = 0.0
     fluctuation: str = "isotropic"
     walk: str = "eddyInteraction"    # or langevin
+    crossing: str = "magnitude"      # the Langevin walk's crossing of trajectories: magnitude | directional
     schmidt: float = 1.0             # Sc_t of the Langevin walk (its default)
     seed: int = 1
     n_side: int = 12                # particles on an n^3 lattice
@@ -57,6 +70,7 @@ class TaylorSpec:
     dump_every: int = 200           # DEM steps between position dumps (10 ms)
     box: float = 0.04
     cells: int = 4
+    drop: float = 0.0                # the box's extra depth below (m): what drifting particles fall in the run
     youngs_modulus: float = 1e4     # contacts are excluded: only the Rayleigh check sees it
     poisson_ratio: float = 0.3
     np: int = 1
@@ -70,6 +84,7 @@ class TaylorSpec:
                              "anisotropic")
         if self.walk not in ("eddyInteraction", "langevin"):
             raise ValueError(f"dispersion validation: walk = {self.walk!r}; allowed: eddyInteraction, langevin")
+        require_choice("dispersion validation", "crossing", self.crossing, CROSSINGS)
         steps = self.cfd_dt / self.dem_dt
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"dispersion validation: cfd_dt / dem_dt = {steps} must be an integer")
@@ -111,24 +126,50 @@ def taylor_diffusivity(s: TaylorSpec) -> float:
     return s.sigma**2 * s.cfd_dt**2 * ((1 - f) * m**2 + f * (m + 1) ** 2) / (2.0 * s.eddy_lifetime)
 
 
+def settling_velocity(s: TaylorSpec) -> float:
+    """The terminal velocity (m/s) of the spec's particle under gravity g and buoyancy with the box's drag law
+    (Schiller & Naumann): (rho_p - rho_f) g = 18 mu v (1 + 0.15 Re^0.687) / d^2."""
+    from scipy.optimize import brentq
+
+    weight = (s.rho_p - s.rho_f) * s.g * s.d**2 / (18 * s.mu)
+    if weight <= 0:
+        return 0.0
+    return float(brentq(lambda v: v * (1 + 0.15 * (s.rho_f * v * s.d / s.mu) ** 0.687) - weight, 0.0, weight))
+
+
+def gravity_for_drift(s: TaylorSpec, ratio: float) -> float:
+    """The gravity (m/s2) that settles the spec's particle at v_t = ratio sigma (its inverse of settling_velocity)."""
+    v = ratio * s.sigma
+    return 18 * s.mu * v * (1 + 0.15 * (s.rho_f * v * s.d / s.mu) ** 0.687) / ((s.rho_p - s.rho_f) * s.d**2)
+
+
+def csanady_ratios(ratio: float, beta: float = 1.0) -> tuple[float, float]:
+    """Csanady's (1963) long-time dispersion of a particle drifting at v_t = ratio sigma over the tracers' D_0:
+    (along the drift, across it) = (1 / sqrt(1 + beta^2 r^2), 1 / sqrt(1 + 4 beta^2 r^2))."""
+    return 1 / math.sqrt(1 + (beta * ratio) ** 2), 1 / math.sqrt(1 + 4 * (beta * ratio) ** 2)
+
+
 def template_values(s: TaylorSpec) -> dict[str, object]:
     h = s.box / 2
     side = (s.n_side - 1) * s.spacing
     c0 = -side / 2 - 0.25 * s.spacing
+    nz = s.cells * max(1, math.ceil((s.box + s.drop) / s.box))
     return {
-        "xmin": -h, "xmax": h, "ymin": -h, "ymax": h, "zmin": -h, "zmax": h, "nx": s.cells, "ny": s.cells,
-        "nz": s.cells, "bottom_type": "wall", "top_type": "wall", "bottom_u_type": "noSlip", "top_u_type": "noSlip",
+        "xmin": -h, "xmax": h, "ymin": -h, "ymax": h, "zmin": -h - s.drop, "zmax": h, "nx": s.cells, "ny": s.cells,
+        "nz": nz, "bottom_type": "wall", "top_type": "wall", "bottom_u_type": "noSlip", "top_u_type": "noSlip",
         "sides_u_type": "noSlip", "top_p_type": "zeroGradient", "u_inlet": 0.0, "u_x": 0.0,
         "end_time": s.end_time, "cfd_dt": s.cfd_dt, "write_every": max(1, round(s.end_time / s.cfd_dt)),
         "np": s.np, "nu": s.mu / s.rho_f, "coupling_mode": "frozenFlow", "void_fraction_model": "centre",
         "alpha_min": 0.2, "vf_deposit": "divided", "vf_bandwidth": 3 * s.d, "ddt_alpha": "particleFlux",
         "drag_model": "SchillerNaumann", "interpolation": "true",
         "force_models": "(drag Archimedes turbulentDispersion)", "added_mass": 0.0, "dem_density": s.rho_p,
-        "dispersion_fluctuation": s.fluctuation, "dispersion_walk": s.walk, "dispersion_seed": s.seed,
+        "dispersion_fluctuation": s.fluctuation, "dispersion_walk": s.walk,
+        "dispersion_crossing": s.crossing, "dispersion_seed": s.seed,
         "rho_fluid": s.rho_f, "gz": -s.g, "youngs_modulus": s.youngs_modulus, "poisson_ratio": s.poisson_ratio,
         "rho_particle": s.rho_p, "d_min": s.d, "k": s.k, "omega": s.omega,
         # DEM
-        "skin": s.d, "dem_dt": s.dem_dt, "g": s.g, "d": s.d, "spacing": s.spacing, "v0": 0.0,
+        "skin": s.d, "dem_dt": s.dem_dt, "g": s.g, "d": s.d, "spacing": s.spacing,
+        "v0": -settling_velocity(s) if s.g > 0 else 0.0,
         "sx0": c0, "sx1": c0 + s.n_side * s.spacing, "sy0": c0, "sy1": c0 + s.n_side * s.spacing,
         "sz0": c0, "sz1": c0 + s.n_side * s.spacing, "dump_every": s.dump_every,
     }
@@ -155,9 +196,10 @@ def read_positions(path: Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def diffusivity(t: np.ndarray, x: np.ndarray, t_from: float) -> np.ndarray:
-    """Per component, D from a least-squares line through the mean square displacement for t >= t_from:
-    <(x - x0)^2> = 2 D t + c."""
-    msd = ((x - x[0]) ** 2).mean(axis=1)                  # frames x 3
+    """Per component, D from a least-squares line through the variance of the displacement for t >= t_from:
+    <(x - x0 - <x - x0>)^2> = 2 D t + c (about the particles' mean displacement: a drift is not a spread)."""
+    dx = x - x[0]
+    msd = ((dx - dx.mean(axis=1, keepdims=True)) ** 2).mean(axis=1)   # frames x 3
     use = t >= t_from
     A = np.vstack([t[use], np.ones(use.sum())]).T
     slope = np.linalg.lstsq(A, msd[use], rcond=None)[0][0]
@@ -179,8 +221,49 @@ def run_taylor(s: TaylorSpec, run_dir: str | Path) -> dict[str, object]:
             "particles": int(x.shape[1]), "spec": asdict(s), "run_dir": str(run_dir)}
 
 
-def write_taylor_csv(results: dict[str, dict[str, object]], path: Path) -> None:
-    """taylor.csv: quantity, model (this run), reference (the model's own D), rel_error."""
+#: the heavy particles' density (kg/m3) in the crossing-trajectory runs: tau_p = 0.28 ms, 1/50 of the walk's T
+HEAVY_DENSITY = 2500.0
+
+
+def heavy_spec(s: TaylorSpec, ratio: float) -> TaylorSpec:
+    """The spec's box with heavy particles settling at v_t = ratio sigma (gravity chosen for it), the box deep
+    enough below for the run's fall (1.2 v_t end_time)."""
+    heavy = replace(s, rho_p=HEAVY_DENSITY)
+    heavy = replace(heavy, g=gravity_for_drift(heavy, ratio))
+    return replace(heavy, drop=1.2 * settling_velocity(heavy) * s.end_time)
+
+
+def run_csanady(s: TaylorSpec, ratio: float, run_dir: str | Path) -> dict[str, object]:
+    """Heavy particles drifting at v_t = ratio sigma through the box (heavy_spec): their long-time D along and
+    across the drift over the tracers' D_0 (taylor_diffusivity), beside Csanady's ratios at the measured drift
+    and the walk's own expectation (langevin: Csanady's, by the time scales it relaxes with; eddyInteraction: 1)."""
+    run_dir = Path(run_dir)
+    h = heavy_spec(s, ratio)
+    cfd = prepare_box_case("dispersion", template_values(h), run_dir, h.np, overlays=("dispersionBox",))
+    run_foam("couplingFoam", cfd, np=h.np)
+    steps, x = read_positions(run_dir / "DEM" / "post" / "positions.dump")
+    t = steps * h.dem_dt
+    lag = 10 * (langevin_time_scale(h) if h.walk == "langevin" else h.eddy_lifetime)
+    D = diffusivity(t, x, lag)
+    use = t >= lag
+    drift = -float(np.polyfit(t[use], (x[use, :, 2] - x[0, :, 2]).mean(axis=1), 1)[0])
+    measured_ratio = drift / h.sigma
+    d0 = taylor_diffusivity(h)
+    along, across = float(D[2] / d0), float(D[:2].mean() / d0)
+    ref_along, ref_across = csanady_ratios(measured_ratio)
+    own = ((ref_along, ref_across if h.crossing == "directional" else ref_along) if h.walk == "langevin"
+           else (1.0, 1.0))
+    return {"walk": h.walk, "crossing": h.crossing if h.walk == "langevin" else "", "drift_ratio": measured_ratio, "settling_velocity": drift,
+            "settling_velocity_expected": settling_velocity(h), "gravity": h.g, "D": D.tolist(), "D_0": d0,
+            "along": along, "across": across, "csanady_along": ref_along, "csanady_across": ref_across,
+            "own_along": own[0], "own_across": own[1], "particles": int(x.shape[1]), "relaxation_time": h.relaxation_time,
+            "spec": asdict(h), "run_dir": str(run_dir)}
+
+
+def write_taylor_csv(results: dict[str, dict[str, object]], path: Path,
+                     heavy: Sequence[dict[str, object]] = ()) -> None:
+    """taylor.csv: quantity, model (this run), reference (the model's own D for the tracers; Csanady's ratio for
+    the drifting heavy particles), rel_error."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with atomic_path(path, suffix=".csv") as tmp, open(tmp, "w", newline="") as f:
         w = csv.writer(f)
@@ -191,6 +274,14 @@ def write_taylor_csv(results: dict[str, dict[str, object]], path: Path) -> None:
                             f"{D / r['reference'] - 1:.4f}"])
             w.writerow([f"{name}: D mean of the components (m2/s)", f"{r['D_mean']:.6g}", f"{r['reference']:.6g}",
                         f"{r['rel_error']:.4f}"])
+        for c in heavy:
+            walk = f"{c['walk']} ({c['crossing']} crossing)" if c["crossing"] else c["walk"]
+            name = f"heavy, drift v_t/sigma = {c['drift_ratio']:.2f}, {walk}"
+            for side in ("along", "across"):
+                ref = float(c[f"csanady_{side}"])       # type: ignore[arg-type]
+                val = float(c[side])                     # type: ignore[arg-type]
+                w.writerow([f"{name}: D {side} the drift / D_0 against Csanady (1963)", f"{val:.4f}",
+                            f"{ref:.4f}", f"{val / ref - 1:.4f}"])
 
 
 #: the acceptance of the homogeneous-turbulence check: the mean of the three components' D within this of the
@@ -203,9 +294,19 @@ TAYLOR_TOLERANCE = 0.05
 TAYLOR_WALKS = ("eddyInteraction", "langevin")
 
 
-def write_taylor_validation(out: Path, spec: TaylorSpec) -> dict[str, object]:
-    """Run the homogeneous-turbulence check for each walk into out/runs/taylor-<walk> and write out/taylor.csv
-    and out/taylor.json (each written whole, after the runs); returns {walk: result, "passed": all passed}."""
+#: the drift ratios v_t / sigma of the crossing-trajectory runs, and their simulated time (s: 150 of the walk's T,
+#: the fall 1.2 v_t t within a box 2.5 - 4 times the tracers' depth)
+CSANADY_DRIFTS = (1.0, 3.0)
+#: the walks of the crossing-trajectory runs: the discrete one and the Langevin walk's two crossings
+CSANADY_WALKS = (("eddyInteraction", "magnitude"), ("langevin", "magnitude"), ("langevin", "directional"))
+CSANADY_END_TIME = 2.0
+
+
+def write_taylor_validation(out: Path, spec: TaylorSpec, drifts: Sequence[float] = CSANADY_DRIFTS
+                            ) -> dict[str, object]:
+    """Run the homogeneous-turbulence check for each walk into out/runs/taylor-<walk> and the drifting heavy
+    particles into out/runs/csanady-<walk>-<r>, and write out/taylor.csv and out/taylor.json (each written whole,
+    after the runs); returns {walk: result, "csanady": [...], "passed": all tracer checks passed}."""
     out = Path(out)
     results: dict[str, dict[str, object]] = {}
     for walk in TAYLOR_WALKS:
@@ -213,7 +314,13 @@ def write_taylor_validation(out: Path, spec: TaylorSpec) -> dict[str, object]:
         r["tolerance"] = TAYLOR_TOLERANCE
         r["passed"] = bool(abs(r["rel_error"]) <= TAYLOR_TOLERANCE)
         results[walk] = r
-    write_taylor_csv({f"tracers, {spec.fluctuation}, {w}": r for w, r in results.items()}, out / "taylor.csv")
-    summary: dict[str, object] = {**results, "passed": all(r["passed"] for r in results.values())}
+    heavy = [run_csanady(replace(spec, walk=walk, crossing=crossing,
+                                 end_time=min(spec.end_time, CSANADY_END_TIME)), ratio,
+                         out / "runs" / f"csanady-{walk}{'-' + crossing if walk == 'langevin' else ''}-{ratio:g}")
+             for walk, crossing in CSANADY_WALKS for ratio in drifts]
+    write_taylor_csv({f"tracers, {spec.fluctuation}, {w}": r for w, r in results.items()}, out / "taylor.csv",
+                     heavy)
+    summary: dict[str, object] = {**results, "csanady": heavy,
+                                  "passed": all(r["passed"] for r in results.values())}
     atomic_write_json(out / "taylor.json", summary)
     return summary

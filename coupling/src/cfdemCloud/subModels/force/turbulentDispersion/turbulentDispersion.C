@@ -82,6 +82,69 @@ namespace
         return std::tanh(x/2)/(x/2);
     }
 
+    //- The Langevin walk's crossing of trajectories, turbulentDispersionCoeffs'
+    //  crossing (directional: true): magnitude (the default) or directional
+    bool directionalCrossing(const Foam::dictionary& coeffs)
+    {
+        const Foam::word crossing
+        (
+            coeffs.getOrDefault<Foam::word>("crossing", "magnitude")
+        );
+        if (crossing != "magnitude" && crossing != "directional")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "turbulentDispersionCoeffs: unknown crossing " << crossing
+                << "; allowed: (magnitude directional)"
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return crossing == "directional";
+    }
+
+    //- The crossing of trajectories (Csanady 1963, J. Atmos. Sci. 20, 201,
+    //  his beta = 1): a particle slipping at u_r through eddies of spread
+    //  sigma sees the time scale T_L / sqrt(1 + r^2) along its slip and
+    //  (directional) T_L / sqrt(1 + 4 r^2) across it (the continuity
+    //  effect), r^2 = |u_r|^2 / sigma^2; magnitude: the first both ways.
+    //  e the slip's direction (zero without slip)
+    struct crossingScales
+    {
+        Foam::scalar along;
+        Foam::scalar across;
+        Foam::vector e;
+    };
+
+    crossingScales crossingOf
+    (
+        const Foam::vector& slip,
+        const Foam::scalar tL,
+        const Foam::scalar sigma2,
+        const bool directional
+    )
+    {
+        const Foam::scalar r2 = Foam::magSqr(slip)/Foam::max(sigma2, Foam::VSMALL);
+        const Foam::scalar m = Foam::mag(slip);
+        const Foam::scalar along = tL/std::sqrt(1 + r2);
+        return
+        {
+            along,
+            directional ? tL/std::sqrt(1 + 4*r2) : along,
+            m > Foam::VSMALL ? Foam::vector(slip/m) : Foam::vector(Foam::Zero)
+        };
+    }
+
+    //- (p e e + q (I - e e)) & v: a value of the slip's direction and
+    //  another across it, applied to v
+    Foam::vector alongAcross
+    (
+        const Foam::vector& e,
+        const Foam::scalar p,
+        const Foam::scalar q,
+        const Foam::vector& v
+    )
+    {
+        return q*v + (p - q)*(e & v)*e;
+    }
+
     Foam::scalar positive(const Foam::dictionary& coeffs, const Foam::word& key)
     {
         const Foam::scalar v = coeffs.get<Foam::scalar>(key);
@@ -106,6 +169,7 @@ Foam::forceModels::turbulentDispersion::turbulentDispersion
     coeffs_(dispersionCoeffs(dict)),
     fluctuation_(eddyFluctuation::New(coeffs_)),
     langevin_(langevinWalk(coeffs_)),
+    directional_(directionalCrossing(coeffs_)),
     schmidt_(coeffs_.found("turbulentSchmidt") ? positive(coeffs_, "turbulentSchmidt") : 1.0),
     seed_(std::uint64_t(coeffs_.get<label>("seed"))),
     rhoP_(positive(coeffs_, "particleDensity"))
@@ -672,34 +736,39 @@ Foam::vector Foam::forceModels::turbulentDispersion::stepLangevin
     else
     {
         // the slip the particle had: the crossing of trajectories shortens
-        // the time scale it sees
+        // the time scales it sees, across its slip more than along it; w
+        // relaxes along and across with each (its stationary variance stays
+        // 1 per component: a^2 + b^2 = 1 both ways)
         const vector uPrev = sn*(w & n)*n + st*(w - (w & n)*n);
-        const scalar slip2 = magSqr(s.ur + uPrev);
-        const scalar T = tL/std::sqrt(1 + slip2/max(sigma2, VSMALL));
-        const scalar a = std::exp(-dt/T);
-        const scalar b = std::sqrt(max(1 - sqr(a), scalar(0)));
+        const crossingScales c = crossingOf(s.ur + uPrev, tL, sigma2, directional_);
+        const scalar aP = std::exp(-dt/c.along);
+        const scalar aQ = std::exp(-dt/c.across);
+        const scalar bP = std::sqrt(max(1 - sqr(aP), scalar(0)));
+        const scalar bQ = std::sqrt(max(1 - sqr(aQ), scalar(0)));
         // the drift of each component: its spread's derivative along its
-        // own direction, integrated over the interval with the relaxation
-        const scalar drift = T*(1 - a);
-        // the wall-normal component's drift: its spread's gradient and, on
-        // a curved wall, the turning of the frame (sigma_n - sigma_t) div n
+        // own direction and, for the wall-normal one on a curved wall, the
+        // turning of the frame (sigma_n - sigma_t) div n; integrated over
+        // the interval with the relaxation, T (1 - a)
         scalar curvature = 0;
         if (fluctuation_->nearWall())
         {
             curvature = interp ? divNormalInterp_->interpolate(*s.weight) : divNormal_()[s.cell];
         }
-        const scalar wn = a*(w & n) + drift*((gn & n) + (sn - st)*curvature) + b*z[0];
-        const scalar w1 = a*(w & t1) + drift*(gt & t1) + b*z[1];
-        const scalar w2 = a*(w & t2) + drift*(gt & t2) + b*z[2];
-        w = wn*n + w1*t1 + w2*t2;
+        const vector g =
+            ((gn & n) + (sn - st)*curvature)*n + (gt & t1)*t1 + (gt & t2)*t2;
+        const vector zv = z[0]*n + z[1]*t1 + z[2]*t2;
+        w = alongAcross(c.e, aP, aQ, w)
+          + alongAcross(c.e, c.along*(1 - aP), c.across*(1 - aQ), g)
+          + alongAcross(c.e, bP, bQ, zv);
     }
     eddies_[i] += 1;
     ++nDrawn_;
 
-    // the value held over the interval: its share of the variance keeps the
-    // long-time dispersion the walk's own
+    // the value held over the interval: its share of the variance, along
+    // and across the slip, keeps the long-time dispersion the walk's own
     const vector slipNow = s.ur + sn*(w & n)*n + st*(w - (w & n)*n);
-    const scalar T = tL/std::sqrt(1 + magSqr(slipNow)/max(sigma2, VSMALL));
+    const crossingScales c = crossingOf(slipNow, tL, sigma2, directional_);
+    const scalar T = c.across;
     shortest_ = min(shortest_, T);
     const scalar x = dt/T;
     if (x > 1)
@@ -717,8 +786,11 @@ Foam::vector Foam::forceModels::turbulentDispersion::stepLangevin
         }
         ++nAveraged_;
     }
-    const scalar share = std::sqrt(heldShare(x));
-    return share*(sn*(w & n)*n + st*(w - (w & n)*n));
+    const vector h = alongAcross
+    (
+        c.e, std::sqrt(heldShare(dt/c.along)), std::sqrt(heldShare(x)), w
+    );
+    return sn*(h & n)*n + st*(h - (h & n)*n);
 }
 
 

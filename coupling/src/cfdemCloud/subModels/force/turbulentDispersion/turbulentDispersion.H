@@ -58,20 +58,28 @@ Description
     diffusivity the RAS model itself transports a scalar with,
     sigma_n^2 T = nu_t / Sc_t:
 
-        T_L = nu_t / (Sc_t sigma_n^2),  T = T_L / sqrt(1 + |u_r|^2 / sigma^2)
+        T_L = nu_t / (Sc_t sigma_n^2),
+        T_along = T_L / sqrt(1 + r^2),  T_across = T_L / sqrt(1 + 4 r^2)
 
     (Sc_t the turbulent Schmidt number, 1 unless turbulentSchmidt says
     otherwise; nu_t the fluctuation's eddy viscosity, the RAS model's or
-    near a wall the DNS's; sigma^2 = (sigma_n^2 + 2 sigma_t^2)/3; the second
-    factor the crossing of trajectories by the slip u_r, Csanady 1963,
-    J. Atmos. Sci. 20, 201, with his beta = 1). Near a wall T_L stays of
+    near a wall the DNS's; r^2 = |u_r|^2 / sigma^2, sigma^2 = (sigma_n^2 +
+    2 sigma_t^2)/3: the crossing of trajectories by the slip u_r, Csanady
+    1963, J. Atmos. Sci. 20, 201, with his beta = 1). turbulentDispersionCoeffs'
+    crossing chooses how: magnitude (the default) relaxes every component
+    with T_along; directional relaxes the components along the slip with
+    T_along and across it with T_across, Csanady's ratios in homogeneous
+    turbulence, but near a wall, where the slip runs along the streaks whose
+    length is many times sigma T_L (his beta << 1 along them), it shortens
+    the wall-normal time scale that deposition depends on (docs/model.md). Near a wall T_L stays of
     order 5 - 10 wall time units (the DNS's nu_t+ / v'+^2, docs/model.md),
     where the eddy lifetime of the discrete walk vanishes. sigma_n, sigma_t, T_L and
     their gradients are cell fields of the cell centres' y+ (the walls'
     friction velocity), read at the particle like k. The value held over a
     coupling interval dt is the walk's scaled by sqrt(tanh(x/2) / (x/2)),
-    x = dt / T: successive held values correlate as exp(-x), and with this
-    share their long-time dispersion is the walk's own sigma^2 T at any dt.
+    x = dt / T (along and across the slip with each T): successive held
+    values correlate as exp(-x), and with this share their long-time
+    dispersion is the walk's own sigma^2 T at any dt.
 
     With either walk the particle's velocity variance is then tanh(x/2) /
     (x/2) of what the walk itself gives it, x = dt / tau_p, where the walk
@@ -128,6 +136,8 @@ class turbulentDispersion
         autoPtr<eddyFluctuation> fluctuation_;
         //- The walk: the Langevin model (true) or the eddy interaction
         const bool langevin_;
+        //- The Langevin walk's crossing: directional (true) or magnitude
+        const bool directional_;
         //- Sc_t of the Langevin model's time scale
         const scalar schmidt_;
         const std::uint64_t seed_;
@@ -257,7 +267,8 @@ public:
     word description() const override
     {
         return type() + "(" + fluctuation_->type() + ", "
-            + (langevin_ ? "langevin" : "eddyInteraction") + ")";
+            + (langevin_ ? "langevin" : "eddyInteraction")
+            + (langevin_ && directional_ ? ", directional crossing" : "") + ")";
     }
 };
 
