@@ -227,10 +227,14 @@ HEAVY_DENSITY = 2500.0
 
 def heavy_spec(s: TaylorSpec, ratio: float) -> TaylorSpec:
     """The spec's box with heavy particles settling at v_t = ratio sigma (gravity chosen for it), the box deep
-    enough below for the run's fall (1.2 v_t end_time)."""
+    enough below for the run's fall (1.2 v_t end_time), and a coupling interval within half the shortest time
+    scale the walk gives a particle slipping at twice the drift (T / sqrt(1 + 4 (2 r)^2), the directional
+    crossing's across one; a multiple of the DEM step): the eddies' slip spreads it around v_t."""
     heavy = replace(s, rho_p=HEAVY_DENSITY)
     heavy = replace(heavy, g=gravity_for_drift(heavy, ratio))
-    return replace(heavy, drop=1.2 * settling_velocity(heavy) * s.end_time)
+    shortest = langevin_time_scale(heavy) / math.sqrt(1 + 4 * (2 * ratio) ** 2)
+    steps = max(1, min(round(s.cfd_dt / s.dem_dt), math.floor(0.5 * shortest / s.dem_dt)))
+    return replace(heavy, drop=1.2 * settling_velocity(heavy) * s.end_time, cfd_dt=steps * s.dem_dt)
 
 
 def run_csanady(s: TaylorSpec, ratio: float, run_dir: str | Path) -> dict[str, object]:
