@@ -253,7 +253,8 @@ def _command(args) -> int:
                   f"{w['reference']:.4g} m2/s ({100 * w['rel_error']:+.1f} %, allowed +-{100 * w['tolerance']:.0f} "
                   f"%): {'passed' if w['passed'] else 'FAILED'}")
         for c in r["csanady"]:
-            print(f"dispersion-validation ({c['walk']}, heavy, v_t/sigma {c['drift_ratio']:.2f}): D / D_0 along "
+            walk = f"{c['walk']}, {c['crossing']} crossing" if c["crossing"] else c["walk"]
+            print(f"dispersion-validation ({walk}, heavy, v_t/sigma {c['drift_ratio']:.2f}): D / D_0 along "
                   f"the drift {c['along']:.3f} (Csanady {c['csanady_along']:.3f}), across {c['across']:.3f} "
                   f"(Csanady {c['csanady_across']:.3f})")
         print(f"dispersion-validation: {args.out / 'taylor.csv'}")
