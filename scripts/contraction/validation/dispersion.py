@@ -206,15 +206,21 @@ def diffusivity(t: np.ndarray, x: np.ndarray, t_from: float) -> np.ndarray:
     return slope / 2.0
 
 
-def run_taylor(s: TaylorSpec, run_dir: str | Path) -> dict[str, object]:
-    """Run the box and compare its long-time D with the model's own (taylor_diffusivity)."""
-    run_dir = Path(run_dir)
+def run_box(s: TaylorSpec, run_dir: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Run the spec's box with couplingFoam: (times, positions[frame, particle, xyz], the long-time D per
+    component, the time from which D is fitted: 10 of the walk's time scales)."""
     cfd = prepare_box_case("dispersion", template_values(s), run_dir, s.np, overlays=("dispersionBox",))
     run_foam("couplingFoam", cfd, np=s.np)
     steps, x = read_positions(run_dir / "DEM" / "post" / "positions.dump")
     t = steps * s.dem_dt
     lag = 10 * (langevin_time_scale(s) if s.walk == "langevin" else s.eddy_lifetime)
-    D = diffusivity(t, x, lag)
+    return t, x, diffusivity(t, x, lag), lag
+
+
+def run_taylor(s: TaylorSpec, run_dir: str | Path) -> dict[str, object]:
+    """Run the box and compare its long-time D with the model's own (taylor_diffusivity)."""
+    run_dir = Path(run_dir)
+    _, x, D, _ = run_box(s, run_dir)
     ref = taylor_diffusivity(s)
     return {"D": D.tolist(), "D_mean": float(D.mean()), "reference": ref,
             "rel_error": float(D.mean() / ref - 1), "rel_error_components": (D / ref - 1).tolist(),
@@ -243,24 +249,21 @@ def run_csanady(s: TaylorSpec, ratio: float, run_dir: str | Path) -> dict[str, o
     and the walk's own expectation (langevin: Csanady's, by the time scales it relaxes with; eddyInteraction: 1)."""
     run_dir = Path(run_dir)
     h = heavy_spec(s, ratio)
-    cfd = prepare_box_case("dispersion", template_values(h), run_dir, h.np, overlays=("dispersionBox",))
-    run_foam("couplingFoam", cfd, np=h.np)
-    steps, x = read_positions(run_dir / "DEM" / "post" / "positions.dump")
-    t = steps * h.dem_dt
-    lag = 10 * (langevin_time_scale(h) if h.walk == "langevin" else h.eddy_lifetime)
-    D = diffusivity(t, x, lag)
+    t, x, D, lag = run_box(h, run_dir)
     use = t >= lag
     drift = -float(np.polyfit(t[use], (x[use, :, 2] - x[0, :, 2]).mean(axis=1), 1)[0])
     measured_ratio = drift / h.sigma
     d0 = taylor_diffusivity(h)
     along, across = float(D[2] / d0), float(D[:2].mean() / d0)
     ref_along, ref_across = csanady_ratios(measured_ratio)
-    own = ((ref_along, ref_across if h.crossing == "directional" else ref_along) if h.walk == "langevin"
-           else (1.0, 1.0))
-    return {"walk": h.walk, "crossing": h.crossing if h.walk == "langevin" else "", "drift_ratio": measured_ratio, "settling_velocity": drift,
+    langevin = h.walk == "langevin"
+    own_along = ref_along if langevin else 1.0
+    own_across = ref_across if langevin and h.crossing == "directional" else own_along
+    return {"walk": h.walk, "crossing": h.crossing if langevin else "", "drift_ratio": measured_ratio,
+            "settling_velocity": drift,
             "settling_velocity_expected": settling_velocity(h), "gravity": h.g, "D": D.tolist(), "D_0": d0,
             "along": along, "across": across, "csanady_along": ref_along, "csanady_across": ref_across,
-            "own_along": own[0], "own_across": own[1], "particles": int(x.shape[1]), "relaxation_time": h.relaxation_time,
+            "own_along": own_along, "own_across": own_across, "particles": int(x.shape[1]), "relaxation_time": h.relaxation_time,
             "spec": asdict(h), "run_dir": str(run_dir)}
 
 
