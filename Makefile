@@ -65,7 +65,7 @@ _rp := )
 $(if $(call _left,$(subst $(_lp),,$(subst $(_rp),,$(K)))),$(error make: K='$(K)': allowed: a pytest -k \
   expression of letters, digits, . , _ - + = / : @ %, spaces and parentheses))
 
-.PHONY: help setup test validate bench bench-scaling bench-dispersion demo paper wet liquid-forces dispersion wet-validation validate-dispersion results-check golden convergence sweep report slurm need-study flow mesh render clean
+.PHONY: help setup test validate bench bench-scaling bench-post bench-dispersion demo paper wet liquid-forces dispersion wet-validation validate-dispersion results-check golden convergence sweep report slurm need-study flow mesh render clean
 
 help:
 	@echo "make setup                 install packages, OpenFOAM dev prefix, Python env, build coupling/ (idempotent)"
@@ -91,6 +91,7 @@ help:
 	@echo "make bench [BENCH_ARGS=.. SCALING_ARGS=..]  the coupling benchmark (medium mesh, 50 CFD steps, 3 repeats, ~25 min:"
 	@echo "                           runs/bench-coupling/), then strong scaling on 1 and 2 ranks (make bench-scaling)"
 	@echo "make bench-scaling [SCALING_ARGS=--legacy]  strong scaling only (medium mesh; runs/bench-scaling/)"
+	@echo "make bench-post [POST_ARGS=..]  erosion-post at a feed's scale: 1e6 impacts + 1e7 snapshot rows, CSV vs Parquet (runs/bench-post/)"
 	@echo "make bench-dispersion      the coupled step of a base member, turbulentDispersion off vs on (~14 min with its flow; runs/bench-dispersion/)"
 	@echo "make flow CASE=.. RUN=.. NP=.. SET='flow.inlet_velocity=3.5 ...'   one flow case"
 	@echo "make mesh CASE=.. RUN=..   mesh and wall STLs only"
@@ -108,6 +109,10 @@ validate: setup
 bench: setup
 	$(PY) bench/bench_coupling.py --publish $(BENCH_ARGS)
 	$(PY) bench/bench_scaling.py --publish $(SCALING_ARGS)
+	$(PY) bench/bench_post.py --publish $(POST_ARGS)
+
+bench-post: setup
+	$(PY) bench/bench_post.py --publish $(POST_ARGS)
 
 bench-scaling: setup
 	$(PY) bench/bench_scaling.py --publish $(SCALING_ARGS)

@@ -130,7 +130,7 @@ else
     touch "$VENV/.installed-$reqhash"
     say "Python environment created"
 fi
-PY_MODULES="gmsh meshio numpy pandas scipy matplotlib foamlib tomli_w markdown jinja2 jsonschema pysand contraction erosion_post"
+PY_MODULES="gmsh meshio numpy pandas scipy matplotlib foamlib tomli_w markdown jinja2 jsonschema pyarrow pysand contraction erosion_post"
 "$VENV/bin/python" -c "import ${PY_MODULES// /, }" \
     || fail "the Python environment cannot import a dependency (${PY_MODULES// /, })"
 

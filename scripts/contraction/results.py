@@ -87,6 +87,8 @@ RESULTS: dict[str, Result] = {r.name: r for r in (
     Result("bench-dispersion", "The cost of turbulentDispersion in the coupled step", "make bench-dispersion",
            ("coupling/src", "coupling/applications", "foam-templates", "liggghts-input", "bench/bench_dispersion.py",
             "bench/benchlib.py", "scripts/contraction/steps/foamrun.py", "scripts/contraction/steps/coupled.py")),
+    Result("bench-post", "The analysis at a continuous feed's scale, from CSV and from Parquet", "make bench-post",
+           ("erosion-post/src", "bench/bench_post.py", "tests/fixtures/eventgen.py")),
     Result("bench-scaling", "Strong scaling on 1 and 2 MPI ranks", "make bench-scaling",
            ("coupling/src", "coupling/applications", *CONTRACTION_INPUTS, "liggghts-input/bench",
             "bench/bench_scaling.py", "bench/benchlib.py", "scripts/contraction/steps/foamrun.py")

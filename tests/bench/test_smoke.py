@@ -20,11 +20,18 @@ def _bench(script: str, *args: str, timeout: float = 600) -> subprocess.Complete
                           cwd=ROOT, stdin=subprocess.DEVNULL, timeout=timeout)
 
 
-def test_bench_post_runs_on_todays_event_tables():
-    r = _bench("bench_post.py", "--impacts", "2000", "--io")
+def test_bench_post_runs_on_todays_event_tables(tmp_path):
+    r = _bench("bench_post.py", "--impacts", "2000", "--snapshots", "20000", "--out", str(tmp_path / "bench"))
     assert r.returncode == 0, r.stderr[-2000:]
-    assert "generated 2,000 impacts" in r.stdout and "schema-checked read" in r.stdout
-    assert "pairs 1,000" in r.stdout
+    assert "generated 2,000 impacts, 20,000 snapshot rows" in r.stdout
+    report = json.loads((tmp_path / "bench" / "bench-post.json").read_text())
+    figures = report["figures"]
+    assert set(figures) == {"read whole, CSV", "streamed, CSV", "streamed, Parquet", "impacts only, CSV",
+                            "impacts only, Parquet"}
+    # every path pairs the same leaders; the impacts-only runs have no snapshots to pair with
+    assert {figures[k]["pairs"] for k in ("read whole, CSV", "streamed, CSV", "streamed, Parquet")} == {1000}
+    assert figures["impacts only, Parquet"]["pairs"] == 0
+    assert sum(report["sizes"]["parquet"].values()) < sum(report["sizes"]["csv"].values())
 
 
 def test_bench_dispersion_times_both_variants(tiny_study, tmp_path):

@@ -37,12 +37,13 @@ from erosion_post.impact import (
     contact_force_hooke, contact_force_pressure, contact_time, crater_depth, crater_radius, loss_rate,
     rebound_ratio_normal, rebound_ratio_tangential, rebound_velocity_polynomial, sphere_mass,
 )
-from erosion_post.interference import REBOUND_MIN_FRACTION, InterferenceParams, Leaders, analyse_pairs
+from erosion_post.interference import REBOUND_MIN_FRACTION, InterferenceParams, Leaders, analyse_pairs_by_frames
 from erosion_post.outputs import OutputBatch
 from erosion_post.params import DEFAULT_CONCENTRATION, MAX_BINS, AnalysisParams
 from erosion_post.profiles import bin_count, bin_loss_rate, bin_mean, bin_sum
-from erosion_post.readers import COLLISIONS, IMPACTS, SNAPSHOTS, read_optional_table, read_table
+from erosion_post.readers import COLLISIONS, IMPACTS, event_table_path, read_optional_table, read_table
 from erosion_post.run_config import RunConfig, read_run_config
+from erosion_post.snapshots import Snapshots, read_optional_snapshots
 from erosion_post.wall_loss import (
     erosion_map, particle_mass_flow, read_wall_mesh, sum_per_triangle, thickness_loss, triangle_areas,
 )
@@ -55,7 +56,7 @@ class RunInputs:
     run_dir: Path
     config: RunConfig
     impacts: pd.DataFrame
-    snapshots: pd.DataFrame | None
+    snapshots: Snapshots | None
     collisions: pd.DataFrame | None
     stl: Path | None
     warnings: tuple[str, ...]
@@ -82,12 +83,12 @@ def load_inputs(run_dir: Path | str) -> RunInputs:
         raise InputError(f"{run_dir}: run directory not found")
     config = read_run_config(run_dir / "run.json")
     post = run_dir / "DEM" / "post"
-    impacts = read_table(post / "impacts.csv", IMPACTS)
+    impacts = read_table(event_table_path(post, "impacts"), IMPACTS)
     warnings: list[str] = []
-    snapshots, why_s = read_optional_table(post / "snapshots.csv", SNAPSHOTS)
+    snapshots, why_s = read_optional_snapshots(event_table_path(post, "snapshots"))
     if why_s:
         warnings.append(f"{why_s}: no interference classification (clustered, L, L_p, lambda left empty)")
-    collisions, why_c = read_optional_table(post / "collisions.csv", COLLISIONS)
+    collisions, why_c = read_optional_table(event_table_path(post, "collisions"), COLLISIONS)
     if why_c:
         warnings.append(f"{why_c}: criterion not checked against recorded collisions, no IIE/IPE/SPE patterns")
     stl = run_dir / "DEM" / "meshes" / "reducingWall.stl"
@@ -236,8 +237,7 @@ def _interference(rows: pd.DataFrame, wall: pd.DataFrame, normals: np.ndarray, v
         neighbours=params.neighbours, normal_mode=params.collision_normal,
     )
     snap = inputs.snapshots
-    follower_mask = None if snap is None else snap["layer"].to_numpy() == follow_layer
-    pairs, search = analyse_pairs(leaders, snap, follower_mask, iparams, config.snapshot_interval)
+    pairs, search = analyse_pairs_by_frames(leaders, snap, follow_layer, iparams, config.snapshot_interval)
     if snap is not None:
         warnings.append(
             f"snapshot time tolerance {search['tolerance_s']:.3g} s: {search['leaders'] - search['with_snapshot']} "
@@ -493,7 +493,7 @@ def _released(inputs: RunInputs, params: AnalysisParams, warnings: list[str]) ->
         return inputs.config.release.n_particles, "run.json release.n_particles"
     ids = [inputs.impacts["id"].to_numpy()]
     if inputs.snapshots is not None:
-        ids.append(inputs.snapshots["id"].to_numpy())
+        ids.append(inputs.snapshots.ids)
     if inputs.collisions is not None:
         ids += [inputs.collisions["id_i"].to_numpy(), inputs.collisions["id_j"].to_numpy()]
     n = int(np.unique(np.concatenate(ids)).size)

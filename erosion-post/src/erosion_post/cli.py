@@ -1,4 +1,4 @@
-"""Command line: ``erosion-post analyze | compare | figures`` (``--help`` on each)."""
+"""Command line: ``erosion-post analyze | compare | figures | convert | export`` (``--help`` on each)."""
 
 from __future__ import annotations
 
@@ -76,10 +76,11 @@ def build_parser() -> argparse.ArgumentParser:
         "(Cheng et al., Materials 2018, 11, 1858).",
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{analyze,compare,figures}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{analyze,compare,figures,convert,export}")
 
     a = sub.add_parser("analyze", help="analyse run directories", description=(
-        "Analyse each RUN_DIR (run.json + DEM/post/*.csv) and write RUN_DIR/analysis/: impacts.csv, "
+        "Analyse each RUN_DIR (run.json + the event tables of DEM/post, CSV or Parquet) and write "
+        "RUN_DIR/analysis/: impacts.csv, "
         "contacts.csv (every wall contact with its class), profile.csv (0 to --sample-length-mm), "
         "profile_annulus.csv, summary.json and erosion_map.vtk "
         "(with DEM/meshes/reducingWall.stl). Nothing is written unless every run succeeds."))
@@ -107,7 +108,53 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--out", type=Path, required=True, metavar="DIR")
     f.add_argument("--measured", type=Path, default=None, metavar="CSV", help="measured profile to overlay (L_mm,depth_um)")
     f.add_argument("--quiet", action="store_true")
+
+    v = sub.add_parser("convert", help="the event tables of runs to Parquet, in place", description=(
+        "Convert the CSV event tables of each RUN_DIR's DEM/post (impacts, collisions, snapshots) to Parquet "
+        "(zstd-compressed, the same columns and values), streaming, each CSV removed once its Parquet is in "
+        "place; analyze reads either form. Prints each table's rows and sizes."))
+    v.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
+    v.add_argument("--quiet", action="store_true")
+
+    e = sub.add_parser("export", help="the Parquet event tables of a run as CSV", description=(
+        "Write the Parquet event tables of RUN_DIR's DEM/post as CSV (the recorders' layout) into --out "
+        "(default RUN_DIR/DEM/post-csv); DEM/post itself keeps its Parquet."))
+    e.add_argument("run_dir", type=Path, metavar="RUN_DIR")
+    e.add_argument("--out", type=Path, default=None, metavar="DIR")
+    e.add_argument("--quiet", action="store_true")
     return parser
+
+
+def _post_of(run_dir: Path) -> Path:
+    post = run_dir / "DEM" / "post"
+    if not post.is_dir():
+        raise InputError(f"{run_dir}: no DEM/post folder (not a run directory with event tables)")
+    return post
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    from erosion_post.table_forms import to_parquet
+
+    posts = [_post_of(r) for r in args.run_dirs]
+    for run_dir, post in zip(args.run_dirs, posts):
+        for done in to_parquet(post):
+            if not args.quiet:
+                print(f"{run_dir}: {done.line()}")
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from erosion_post.table_forms import to_csv
+
+    post = _post_of(args.run_dir)
+    out = args.out if args.out is not None else args.run_dir / "DEM" / "post-csv"
+    written = to_csv(post, out)
+    if not written:
+        raise InputError(f"{post}: no Parquet event table to export (the CSV tables are already text)")
+    if not args.quiet:
+        for done in written:
+            print(f"{args.run_dir}: {done.line()}")
+    return 0
 
 
 def _warn(message: str, quiet: bool) -> None:
@@ -175,7 +222,8 @@ def cmd_figures(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"analyze": cmd_analyze, "compare": cmd_compare, "figures": cmd_figures}
+COMMANDS = {"analyze": cmd_analyze, "compare": cmd_compare, "figures": cmd_figures, "convert": cmd_convert,
+            "export": cmd_export}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
