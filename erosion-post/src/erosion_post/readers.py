@@ -150,8 +150,8 @@ def read_table(path: Path | str, schema: TableSchema, *, require_final_newline: 
     return frame
 
 
-#: rows per chunk of :func:`iter_table` (about 100 MB of a 13-column table)
-CHUNK_ROWS = 1_000_000
+#: rows per chunk of :func:`iter_table` (about 50 MB of a 13-column table)
+CHUNK_ROWS = 500_000
 
 
 #: the written columns outside a schema's required ones that hold integers (DEM steps, the completion flag); the
@@ -278,7 +278,8 @@ def _parquet_file(path: Path, schema: TableSchema):
     if not path.is_file():
         raise InputError(f"{path}: not a regular file")
     try:
-        handle = pq.ParquetFile(path)
+        # no read-ahead of the whole file: a chunk's memory is that of its row groups
+        handle = pq.ParquetFile(path, pre_buffer=False, buffer_size=1 << 22)
     except Exception as exc:  # pyarrow raises its own ArrowInvalid / OSError kinds for a damaged file
         raise InputError(f"{path}: not a readable Parquet table ({str(exc).splitlines()[0]})") from None
     names = handle.schema_arrow.names

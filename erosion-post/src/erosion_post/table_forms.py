@@ -34,6 +34,9 @@ TABLES: dict[str, TableSchema] = {"impacts": IMPACTS, "collisions": COLLISIONS, 
 #: within 1 %, a twentieth of level 19's time)
 COMPRESSION = "zstd"
 COMPRESSION_LEVEL = 3
+#: rows per Parquet row group: the unit a reader decodes at once (readers.CHUNK_ROWS; a quarter of it took 32 %
+#: of a feed's snapshot CSV bytes against 27 %, for 60 MB less memory of the analysis)
+ROW_GROUP_ROWS = CHUNK_ROWS
 
 
 @dataclass(frozen=True)
@@ -94,7 +97,8 @@ def _write(source: Path, target: Path, schema: TableSchema, chunk_rows: int, wri
             try:
                 with writer_of(part, types) as writer:
                     for chunk in _chunks(source, schema, columns, chunk_rows, stream):
-                        writer.write_table(pa.Table.from_pandas(chunk, schema=types, preserve_index=False))
+                        writer.write_table(pa.Table.from_pandas(chunk, schema=types, preserve_index=False),
+                                           row_group_size=ROW_GROUP_ROWS)
                         rows += len(chunk)
                 break
             except NotInTimeOrder:
@@ -119,7 +123,7 @@ class _CsvWriter:
         options = pacsv.WriteOptions(include_header=False, quoting_style="none")
         self._writer = pacsv.CSVWriter(self._file, types, write_options=options)
 
-    def write_table(self, table: pa.Table) -> None:
+    def write_table(self, table: pa.Table, row_group_size: int | None = None) -> None:
         self._writer.write_table(table)
 
     def __enter__(self) -> _CsvWriter:

@@ -17,6 +17,8 @@ from .casefile import CaseError, Geometry, Section, table_of
 
 RELEASE_MODES = ("layers", "feed")
 WET_MODELS = ("none", "lubrication")
+#: the forms of the event tables (erosion_post.readers.TABLE_FORMS, docs/event-tables.md)
+TABLE_FORMS = ("csv", "parquet")
 #: largest DEM step as a fraction of the Rayleigh time (above 30 % a case is refused)
 MAX_RAYLEIGH_FRACTION = 0.3
 
@@ -96,6 +98,8 @@ class Recorders:
     collision_distance: float = 0.005   # record pair contacts within this distance of the reducing wall (m)
     snapshot_distance: float = 0.005    # snapshot particles within this distance of the reducing wall (m)
     snapshot_every: int = 10            # ... every N DEM steps (0: no snapshots)
+    table_format: str = "csv"           # the event tables at the end of the coupled step: csv (as recorded) |
+                                        # parquet (converted, docs/event-tables.md: a feed's tables)
 
 
 @dataclass(frozen=True)
@@ -231,6 +235,7 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         collision_distance=s.number("collision_distance", C.collision_distance, lo=None, hi=100.0),
         snapshot_distance=s.number("snapshot_distance", C.snapshot_distance, lo=0.0, hi=100.0, lo_open=False),
         snapshot_every=s.integer("snapshot_every", C.snapshot_every, lo=0, hi=10**9),
+        table_format=s.choice("table_format", C.table_format, TABLE_FORMS),
     )
 
     W = WetContacts()

@@ -138,6 +138,8 @@ def tables_final(run_dir: Path, t: str) -> bool:
     """True if every event table was written after the DEM restart of the write at t (the run's finish)."""
     post, restart = run_dir / "DEM" / "post", run_dir / "DEM" / "restart" / f"liggghts.restart.{t}"
     tables = [post / f"{name}.csv" for name in TABLES]
+    # a table converted to Parquet at the end of the step (recorders.table_format) was final when converted
+    tables = [f if f.is_file() else f.with_suffix(".parquet") for f in tables]
     return all(f.is_file() and f.stat().st_mtime >= restart.stat().st_mtime for f in tables)
 
 
@@ -226,6 +228,9 @@ def run_coupled(case: Case, run_dir: Path) -> dict:
         merge_tables(run_dir, t)
     assert case.dem is not None
     finish_vtk(dem, case.dem.dem.dt)
+    if case.dem.recorders.table_format == "parquet":
+        from erosion_post.table_forms import to_parquet
+        to_parquet(dem / "post")
     summary = coupled_summary(run_dir)
     atomic_write_json(cfd / "coupled-summary.json", summary)
     return summary
@@ -268,7 +273,16 @@ def coupled_summary(run_dir: Path) -> dict:
     out: dict = {"wall_time_split_s": {k.removesuffix("_s"): float(v) for k, v in timing.items()},
                  "coupling_steps": int(len(diag)), "particles": int(diag["nTotal"].iloc[-1]),
                  "located_min": int(diag["nLocated"].min()), "outside_max": int(diag["nOutside"].max())}
-    impacts = pd.read_csv(post / "impacts.csv") if (post / "impacts.csv").is_file() else pd.DataFrame()
+    from erosion_post.readers import event_table_path
+
+    table = event_table_path(post, "impacts")
+    columns = ["wall", "layer"]
+    if not table.is_file() or table.stat().st_size == 0:
+        impacts = pd.DataFrame()
+    elif table.suffix == ".parquet":
+        impacts = pd.read_parquet(table, columns=columns)
+    else:
+        impacts = pd.read_csv(table, usecols=columns)
     if len(impacts):
         out["impacts"] = {f"{w}/{layer}": int(n) for (w, layer), n in impacts.groupby(["wall", "layer"]).size().items()}
     else:

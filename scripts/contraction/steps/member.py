@@ -66,6 +66,14 @@ STEP_OUTPUTS: dict[str, tuple[str, ...]] = {
 }
 
 
+def _output_exists(run_dir: Path, output: str) -> bool:
+    """Whether a step's output is there; an event table in either of its forms (docs/event-tables.md)."""
+    path = run_dir / output
+    if path.parent.name == "post" and path.suffix == ".csv":
+        return path.exists() or path.with_suffix(".parquet").exists()
+    return path.exists()
+
+
 def _marker_fields(path: Path) -> dict[str, str]:
     """A marker's ``key value`` lines (its first line is the wall time in s, read by the report)."""
     try:
@@ -78,7 +86,8 @@ def _marker_fields(path: Path) -> dict[str, str]:
 #: case-file options added after members were first recorded: at their default they read as their absence, so
 #: that a member done before they existed is not redone for them
 LATER_OPTIONS: dict[str, dict[str, object]] = {"coupling": {"added_mass": 0.0, "pressure_gradient": False,
-                                                           "turbulent_dispersion": "none"}}
+                                                           "turbulent_dispersion": "none"},
+                                              "dem.recorders": {"table_format": "csv"}}
 
 
 def step_reads(case: Case, step: str) -> dict[str, object]:
@@ -86,9 +95,12 @@ def step_reads(case: Case, step: str) -> dict[str, object]:
     d = case.to_dict()
     reads = {k: d[k] for k in STEP_INPUTS[step]}
     for section, defaults in LATER_OPTIONS.items():
-        if isinstance(reads.get(section), dict):
-            reads[section] = {k: v for k, v in reads[section].items()
-                              if not (k in defaults and v == defaults[k])}
+        *outer, name = section.split(".")
+        holder = reads
+        for key in outer:
+            holder = holder.get(key) if isinstance(holder, dict) else None
+        if isinstance(holder, dict) and isinstance(holder.get(name), dict):
+            holder[name] = {k: v for k, v in holder[name].items() if not (k in defaults and v == defaults[k])}
     return reads
 
 
@@ -112,7 +124,7 @@ def step_state(case: Case, run_dir: Path, step: str) -> str:
     # a marker without a digest was written before digests were recorded: its outputs decide
     if "inputs" in fields and fields["inputs"] != step_digest(case, step, run_dir):
         return "its inputs changed since it was done (member.toml, or an earlier step done again)"
-    missing = [o for o in STEP_OUTPUTS[step] if not (run_dir / o).exists()]
+    missing = [o for o in STEP_OUTPUTS[step] if not _output_exists(run_dir, o)]
     if missing:
         return f"its output {missing[0]} is missing"
     return ""

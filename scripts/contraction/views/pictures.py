@@ -236,11 +236,13 @@ def member_inputs(run_dir: Path, depth_model: str = "paper") -> MemberInputs:
     case = next((c for c in ("CFD", "flow") if _has_velocity(run_dir / c)), None)
     if case is None:
         raise RenderError(f"{run_dir}: neither CFD/ nor flow/ holds a solved velocity field U (run the flow step)")
-    impacts = run_dir / "DEM" / "post" / "impacts.csv"
+    from erosion_post.readers import event_table_path
+
+    impacts = event_table_path(run_dir / "DEM" / "post", "impacts")
     if not impacts.is_file():
         raise RenderError(f"{impacts}: not found (run the dem or coupled step)")
     frames = [str(p.relative_to(run_dir)) for _, p in particle_frames(run_dir / "DEM" / "post" / "vtk")]
-    snapshots = run_dir / "DEM" / "post" / "snapshots.csv"
+    snapshots = event_table_path(run_dir / "DEM" / "post", "snapshots")
     erosion = run_dir / "analysis" / "erosion_map.vtk"
     summary_path = run_dir / "analysis" / "summary.json"
     summary = _read_json(summary_path, "run the analyze step") if summary_path.is_file() else {}
@@ -254,12 +256,17 @@ def member_inputs(run_dir: Path, depth_model: str = "paper") -> MemberInputs:
     exposure = params.get("exposure_time")
     return MemberInputs(
         foam_case=f"{case}/system/controlDict", frames=frames,
-        snapshots="DEM/post/snapshots.csv" if snapshots.is_file() else None,
-        impacts="DEM/post/impacts.csv", erosion_map="analysis/erosion_map.vtk" if erosion.is_file() else None,
+        snapshots=str(snapshots.relative_to(run_dir)) if snapshots.is_file() else None,
+        impacts=str(impacts.relative_to(run_dir)), erosion_map="analysis/erosion_map.vtk" if erosion.is_file() else None,
         title=title, D1=float(geometry.get("D1", 0.05)), D2=float(geometry.get("D2", 0.025)),
         L1=float(geometry.get("L1", 0.4)), dt=float((run.get("dem") or {}).get("dt", 0.0)),
         sample_length=float(params.get("sample_length", 0.0055)), depth_field=f"depth_{depth_model}_um",
         exposure_h=None if exposure is None else float(exposure) / 3600.0)
+
+
+def _event_table(path: Path) -> pd.DataFrame:
+    """An event table in either form (docs/event-tables.md)."""
+    return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
 
 
 def check_views(views: Sequence[str], inputs: MemberInputs, run_dir: Path) -> None:
@@ -276,11 +283,11 @@ def write_inputs(run_dir: Path, inputs: MemberInputs, out: Path) -> dict[str, in
     for rel in inputs.frames:
         step = int(Path(rel).stem.split("_")[-1])
         frames.append((step * inputs.dt, meshio.read(run_dir / rel)))
-    snapshots = pd.read_csv(run_dir / inputs.snapshots) if inputs.snapshots else None
+    snapshots = _event_table(run_dir / inputs.snapshots) if inputs.snapshots else None
     samples = track_samples(frames, snapshots)
     ids = choose_tracks(samples)
     meshio.write(out / "tracks.vtu", track_mesh(samples, ids), binary=True)
-    contacts = first_contact_rows(pd.read_csv(run_dir / inputs.impacts))
+    contacts = first_contact_rows(_event_table(run_dir / inputs.impacts))
     xyz, rz = contact_meshes(contacts)
     meshio.write(out / "contacts.vtu", xyz, binary=True)
     meshio.write(out / "contacts_rz.vtu", rz, binary=True)
