@@ -50,7 +50,12 @@ IMPACTS_ONLY_TARGET_S = 2.0
 
 
 def peak_rss_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: kB
+    """This process image's peak resident memory (VmHWM: getrusage's ru_maxrss would carry the parent's over
+    the exec of a phase)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return float(line.split()[1]) / 1024.0
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # kB on Linux
 
 
 def synthetic_tables(n_impacts: int, n_snapshots: int, rng: np.random.Generator) -> tuple[pd.DataFrame, pd.DataFrame]:

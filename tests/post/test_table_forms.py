@@ -196,3 +196,32 @@ def test_convert_and_export_refuse_bad_input_with_one_line(tmp_path, capsys):
     assert "truncated last line" in err and len(err.strip().splitlines()) == 1
     assert truncated.exists() and not (run / "DEM" / "post" / "impacts.parquet").exists()
     assert main(["export", str(run), "--out", str(run / "DEM" / "post")]) == 2
+
+
+def test_snapshots_kept_near_the_impacts_give_the_same_analysis(tmp_path):
+    impacts, snaps = eg.random_layers_run(150, np.random.default_rng(11), t_span=0.05)
+    # other particles in the pairs' frames, farther from the impact points: what a feed fills the layer with
+    rng = np.random.default_rng(5)
+    extra = snaps.sample(n=3000, replace=True, random_state=2).reset_index(drop=True)
+    extra["id"] = 50_000 + np.arange(len(extra))
+    extra["layer"] = np.where(rng.random(len(extra)) < 0.5, "I", "J")
+    extra["z"] = extra["z"] - rng.uniform(1e-3, 8e-3, len(extra))
+    extra["x"] = extra["x"] + rng.normal(0, 2e-3, len(extra))
+    snaps = pd.concat([snaps, extra], ignore_index=True).sort_values(["t", "id"], kind="stable")
+    # no release.n_particles: the released count comes from the ids the recorded tables name
+    run_csv = eg.write_run(tmp_path / "csv", impacts=impacts, snapshots=snaps, stl=True,
+                           cfg=eg.config(**{"release.n_particles": None}))
+    run_near = tmp_path / "near"
+    shutil.copytree(run_csv, run_near)
+    assert main(["convert", str(run_near), "--snapshots", "near-impacts", "--neighbours", "4", "--quiet"]) == 0
+    kept = pq.read_metadata(run_near / "DEM" / "post" / "snapshots.parquet").num_rows
+    assert kept < 0.6 * len(snaps)
+    assert main(["analyze", str(run_csv), "--quiet", "--neighbours", "4"]) == 0
+    assert main(["analyze", str(run_near), "--quiet", "--neighbours", "4"]) == 0
+    a, b = _analysis(run_csv), _analysis(run_near)
+    _same_analysis(a, b)
+    # the released count is the recorded tables' distinct ids, not the kept rows'
+    assert a[1]["wall_loss"]["n_released"] == b[1]["wall_loss"]["n_released"] == 3300
+    assert a[1]["wall_loss"] == b[1]["wall_loss"]
+    # more candidates than the table kept: refused with the limit
+    assert main(["analyze", str(run_near), "--quiet", "--neighbours", "5"]) == 2

@@ -43,7 +43,7 @@ from erosion_post.params import DEFAULT_CONCENTRATION, MAX_BINS, AnalysisParams
 from erosion_post.profiles import bin_count, bin_loss_rate, bin_mean, bin_sum
 from erosion_post.readers import COLLISIONS, IMPACTS, event_table_path, read_optional_table, read_table
 from erosion_post.run_config import RunConfig, read_run_config
-from erosion_post.snapshots import Snapshots, read_optional_snapshots
+from erosion_post.snapshots import Snapshots, distinct, read_optional_snapshots
 from erosion_post.wall_loss import (
     erosion_map, particle_mass_flow, read_wall_mesh, sum_per_triangle, thickness_loss, triangle_areas,
 )
@@ -491,12 +491,16 @@ def _released(inputs: RunInputs, params: AnalysisParams, warnings: list[str]) ->
         return params.n_released, "parameter"
     if inputs.config.release.n_particles is not None:
         return inputs.config.release.n_particles, "run.json release.n_particles"
-    ids = [inputs.impacts["id"].to_numpy()]
-    if inputs.snapshots is not None:
-        ids.append(inputs.snapshots.ids)
-    if inputs.collisions is not None:
-        ids += [inputs.collisions["id_i"].to_numpy(), inputs.collisions["id_j"].to_numpy()]
-    n = int(np.unique(np.concatenate(ids)).size)
+    if inputs.snapshots is not None and inputs.snapshots.selection is not None:
+        # a snapshot table kept near the impacts: the particles the three tables named as recorded
+        n = inputs.snapshots.selection.particles_named
+    else:
+        ids = [inputs.impacts["id"].to_numpy()]
+        if inputs.snapshots is not None:
+            ids.append(inputs.snapshots.ids)
+        if inputs.collisions is not None:
+            ids += [inputs.collisions["id_i"].to_numpy(), inputs.collisions["id_j"].to_numpy()]
+        n = int(distinct(np.concatenate(ids)).size)
     warnings.append(
         f"number of released particles not given (run.json release.n_particles): using the {n} distinct "
         "particle ids seen in the tables (a lower bound: wall-loss depths are upper bounds)"

@@ -17,6 +17,7 @@ from erosion_post.interference import NORMAL_MODES
 from erosion_post.outputs import OutputBatch, check_writable
 from erosion_post.params import CONTACT_FORCES, NORMAL_SOURCES, REBOUNDS, AnalysisParams
 from erosion_post.profiles import REPEATS_INTERVAL
+from erosion_post.table_forms import SNAPSHOTS_KEPT
 
 PROG = "erosion-post"
 
@@ -114,6 +115,12 @@ def build_parser() -> argparse.ArgumentParser:
         "(zstd-compressed, the same columns and values), streaming, each CSV removed once its Parquet is in "
         "place; analyze reads either form. Prints each table's rows and sizes."))
     v.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR")
+    v.add_argument("--snapshots", choices=SNAPSHOTS_KEPT, default="all",
+                   help="keep every snapshot row (default) or only what analyze reads: of each reducing-wall impact's "
+                        "frame the --neighbours + 1 rows of each layer nearest to it (docs/event-tables.md)")
+    v.add_argument("--neighbours", type=int, default=16,
+                   help="with --snapshots near-impacts: the most candidates analyze may then use per leader "
+                        "(its --neighbours; default 16, its default)")
     v.add_argument("--quiet", action="store_true")
 
     e = sub.add_parser("export", help="the Parquet event tables of a run as CSV", description=(
@@ -135,9 +142,12 @@ def _post_of(run_dir: Path) -> Path:
 def cmd_convert(args: argparse.Namespace) -> int:
     from erosion_post.table_forms import to_parquet
 
+    if args.neighbours < 1:
+        raise InputError(f"--neighbours {args.neighbours}: allowed >= 1")
+
     posts = [_post_of(r) for r in args.run_dirs]
     for run_dir, post in zip(args.run_dirs, posts):
-        for done in to_parquet(post):
+        for done in to_parquet(post, snapshots=args.snapshots, neighbours=args.neighbours):
             if not args.quiet:
                 print(f"{run_dir}: {done.line()}")
     return 0

@@ -167,7 +167,8 @@ def find_followers(
     lead, rows, leader, sep = lead[behind], rows[behind], leader[behind], sep[behind]
     distance = np.einsum("ij,ij->i", sep, sep)
     order = np.lexsort((distance, lead))
-    first = np.unique(lead[order], return_index=True)[1]
+    grouped = lead[order]                       # sorted: each leader's candidates together, nearest first
+    first = np.flatnonzero(np.concatenate(([True], grouped[1:] != grouped[:-1]))) if grouped.size else grouped
     pick = order[first]
     result[leader[pick]] = rows[pick]
     return result
@@ -325,8 +326,12 @@ def analyse_pairs_by_frames(
     result is the whole table's and the memory that of one chunk."""
     if snapshots is None:
         return analyse_pairs(leaders, None, None, params, declared_interval)
+    if snapshots.selection is not None and params.neighbours > snapshots.selection.neighbours:
+        raise InputError(f"parameter neighbours={params.neighbours} is out of range for a snapshot table kept near "
+                         f"the impacts with {snapshots.selection.neighbours} neighbours; allowed: <= "
+                         f"{snapshots.selection.neighbours} (or convert the recorded CSV again with more)")
     tol = params.snapshot_tolerance if params.snapshot_tolerance is not None else \
-        snapshot_tolerance(snapshots.times, declared_interval)
+        snapshots.tolerance(declared_interval)
     params = dataclasses.replace(params, snapshot_tolerance=tol)
     frame = snapshot_at_or_before(snapshots.times, leaders.t_on, tol)
     frame_time = np.where(frame >= 0, snapshots.times[np.maximum(frame, 0)], np.nan)

@@ -11,15 +11,27 @@ same checks.
 
 from __future__ import annotations
 
+import dataclasses
+import json
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from scipy.spatial import cKDTree
 
 from erosion_post import readers
+from erosion_post.interference import snapshot_at_or_before, snapshot_tolerance
 from erosion_post.readers import SNAPSHOTS, check_keys, iter_table, read_table, row_locator
+
+
+def distinct(values: np.ndarray) -> np.ndarray:
+    """The sorted distinct values (np.unique by sorting: numpy's hashing unique takes seconds for millions of ids)."""
+    ordered = np.sort(np.asarray(values), kind="stable")
+    if ordered.size == 0:
+        return ordered
+    return ordered[np.concatenate(([True], ordered[1:] != ordered[:-1]))]
 
 
 @dataclass(frozen=True)
@@ -33,6 +45,14 @@ class Snapshots:
     #: the number of rows
     rows: int
     _chunks: Callable[[], Iterator[pd.DataFrame]]
+    #: a table recorded near the impacts only (Selection), else None: the whole of what the recorder wrote
+    selection: Selection | None = None
+
+    def tolerance(self, declared_interval: float | None) -> float:
+        """The default snapshot tolerance (interference.snapshot_tolerance) of the table as recorded."""
+        if declared_interval is None and self.selection is not None:
+            return self.selection.frame_spacing_s
+        return snapshot_tolerance(self.times, declared_interval)
 
     def chunks(self) -> Iterator[pd.DataFrame]:
         """The table in time order, in chunks of whole frames."""
@@ -44,10 +64,77 @@ class Snapshots:
         return pd.concat(parts) if parts else pd.DataFrame(columns=list(SNAPSHOTS.columns))
 
 
+@dataclass(frozen=True)
+class Selection:
+    """What a table kept near the impacts holds (docs/event-tables.md), in its Parquet metadata: of each
+    reducing-wall impact's frame (the latest at or before its onset) the ``neighbours`` + 1 rows of each layer
+    nearest to the impact point, which is all the interference criterion reads at up to ``neighbours`` candidates
+    per leader; and the two figures of the whole table the analysis also reads."""
+
+    neighbours: int
+    #: rows the recorder wrote
+    rows_recorded: int
+    #: the median spacing of the recorded frame times (the default tolerance when run.json declares none)
+    frame_spacing_s: float
+    #: the particles the three tables name together (the released count when run.json has none)
+    particles_named: int
+
+    KEY = b"erosion_post.snapshots"
+
+    def metadata(self) -> dict[bytes, bytes]:
+        return {self.KEY: json.dumps(dataclasses.asdict(self)).encode()}
+
+    @classmethod
+    def of(cls, path: Path) -> Selection | None:
+        """The selection a Parquet snapshot table records, None for a whole one (and for CSV)."""
+        if path.suffix != ".parquet":
+            return None
+        import pyarrow.parquet as pq
+
+        meta = pq.read_schema(path).metadata or {}
+        if cls.KEY not in meta:
+            return None
+        return cls(**json.loads(meta[cls.KEY]))
+
+
+def chosen_frames(times: np.ndarray, t_on: np.ndarray) -> np.ndarray:
+    """The time of the latest frame at or before each onset (NaN before the first): the frame each impact would
+    pair in at any tolerance (interference.snapshot_at_or_before with an unbounded tolerance)."""
+    frame = snapshot_at_or_before(times, t_on, np.inf)
+    return np.where(frame >= 0, times[np.maximum(frame, 0)], np.nan)
+
+
+def near_impacts(chunk: pd.DataFrame, frame_time: np.ndarray, x: np.ndarray, neighbours: int) -> np.ndarray:
+    """Which rows of ``chunk`` (whole frames) are among the ``neighbours`` + 1 nearest of their layer to an impact
+    point ``x`` whose chosen frame (``frame_time``) is theirs."""
+    t = chunk["t"].to_numpy(dtype=float)
+    keep = np.zeros(len(chunk), dtype=bool)
+    sel = np.flatnonzero((frame_time >= t[0]) & (frame_time <= t[-1]))
+    if sel.size == 0:
+        return keep
+    times, frame_of_row = np.unique(t, return_inverse=True)
+    frame_of_impact = np.searchsorted(times, frame_time[sel])
+    present = frame_of_impact < times.size
+    present[present] &= times[frame_of_impact[present]] == frame_time[sel][present]
+    sel, frame_of_impact = sel[present], frame_of_impact[present]
+    xyz = chunk[["x", "y", "z"]].to_numpy(dtype=float)
+    layers = chunk["layer"].to_numpy()
+    extent = float(np.ptp(np.vstack([xyz, x[sel]]), axis=0).max()) + 1.0
+    scale = 10.0 * extent
+    for layer in distinct(layers.astype(str)):
+        rows = np.flatnonzero(layers == layer)
+        tree = cKDTree(np.column_stack([xyz[rows], frame_of_row[rows] * scale]))
+        k = min(neighbours + 1, rows.size)
+        _, pos = tree.query(np.column_stack([x[sel], frame_of_impact * scale]), k=k, distance_upper_bound=0.5 * scale)
+        pos = np.asarray(pos).reshape(sel.size, k)
+        keep[rows[pos[pos < rows.size]]] = True
+    return keep
+
+
 def snapshots_in_memory(frame: pd.DataFrame) -> Snapshots:
     """A frame already read (and checked) as Snapshots: one chunk, in time order."""
     ordered = frame.sort_values("t", kind="stable")
-    return Snapshots(times=np.unique(ordered["t"].to_numpy(dtype=float)), ids=np.unique(ordered["id"].to_numpy()),
+    return Snapshots(times=distinct(ordered["t"].to_numpy(dtype=float)), ids=distinct(ordered["id"].to_numpy()),
                      rows=len(ordered), _chunks=lambda: iter([ordered]))
 
 
@@ -65,14 +152,15 @@ def open_snapshots(path: Path | str, chunk_rows: int | None = None) -> Snapshots
         if t.size:
             ordered &= bool(t[0] >= previous) and bool(np.all(np.diff(t) >= 0))
             previous = float(t[-1])
-        times.append(np.unique(t))
-        ids.append(np.unique(part["id"].to_numpy()))
+        times.append(distinct(t))
+        ids.append(distinct(part["id"].to_numpy()))
         rows += len(part)
+    selection = Selection.of(path)
     if not ordered:
-        return snapshots_in_memory(read_table(path, SNAPSHOTS))
-    return Snapshots(times=np.unique(np.concatenate(times)) if times else np.zeros(0),
-                     ids=np.unique(np.concatenate(ids)) if ids else np.zeros(0, dtype=np.int64), rows=rows,
-                     _chunks=lambda: whole_frames(path, chunk_rows))
+        return dataclasses.replace(snapshots_in_memory(read_table(path, SNAPSHOTS)), selection=selection)
+    return Snapshots(times=distinct(np.concatenate(times)) if times else np.zeros(0),
+                     ids=distinct(np.concatenate(ids)) if ids else np.zeros(0, dtype=np.int64), rows=rows,
+                     _chunks=lambda: whole_frames(path, chunk_rows), selection=selection)
 
 
 class NotInTimeOrder(Exception):

@@ -13,19 +13,24 @@ conversion again, which redoes it from the CSV).
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pyarrow as pa
 import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 
 from erosion_post.errors import InputError
-from erosion_post.readers import (CHUNK_ROWS, COLLISIONS, EXTRA_INTS, IMPACTS, SNAPSHOTS, TableSchema, read_table,
-                                  written_columns)
-from erosion_post.snapshots import NotInTimeOrder, whole_frames
+from erosion_post.geometry import select_wall
+from erosion_post.interference import snapshot_tolerance
+from erosion_post.params import AnalysisParams
+from erosion_post.readers import (CHUNK_ROWS, COLLISIONS, EXTRA_INTS, IMPACTS, SNAPSHOTS, TableSchema,
+                                  event_table_path, read_optional_table, read_table, written_columns)
+from erosion_post.snapshots import (NotInTimeOrder, Selection, chosen_frames, distinct, near_impacts, open_snapshots,
+                                    whole_frames)
 
 #: the event tables of a run's DEM/post, by file stem
 TABLES: dict[str, TableSchema] = {"impacts": IMPACTS, "collisions": COLLISIONS, "snapshots": SNAPSHOTS}
@@ -85,11 +90,15 @@ def _chunks(path: Path, schema: TableSchema, columns: tuple[str, ...], chunk_row
     yield frame[list(columns)]
 
 
-def _write(source: Path, target: Path, schema: TableSchema, chunk_rows: int, writer_of) -> int:
+def _write(source: Path, target: Path, schema: TableSchema, chunk_rows: int, writer_of,
+           select: Callable[[pd.DataFrame], pd.DataFrame] | None = None,
+           metadata: dict[bytes, bytes] | None = None) -> int:
     """Write the checked table to ``target`` through ``writer_of(part_path, arrow_schema)`` (beside it, renamed
-    into place when complete); the number of rows."""
+    into place when complete), each chunk through ``select`` if given; the number of rows written."""
     columns = written_columns(source, schema)
     types = arrow_schema(schema, columns)
+    if metadata:
+        types = types.with_metadata(metadata)
     part = target.with_name(target.name + ".part")
     try:
         for stream in (True, False):
@@ -97,6 +106,8 @@ def _write(source: Path, target: Path, schema: TableSchema, chunk_rows: int, wri
             try:
                 with writer_of(part, types) as writer:
                     for chunk in _chunks(source, schema, columns, chunk_rows, stream):
+                        if select is not None:
+                            chunk = select(chunk)
                         writer.write_table(pa.Table.from_pandas(chunk, schema=types, preserve_index=False),
                                            row_group_size=ROW_GROUP_ROWS)
                         rows += len(chunk)
@@ -138,12 +149,26 @@ def _csv_writer(part: Path, types: pa.Schema) -> _CsvWriter:
     return _CsvWriter(part, types)
 
 
-def to_parquet(post: Path | str, chunk_rows: int = CHUNK_ROWS) -> list[Converted]:
+#: what a conversion keeps of the snapshots: every row the recorder wrote, or the rows near the impacts that the
+#: interference criterion reads (snapshots.Selection)
+SNAPSHOTS_KEPT = ("all", "near-impacts")
+
+
+def to_parquet(post: Path | str, chunk_rows: int = CHUNK_ROWS, *, snapshots: str = "all",
+               neighbours: int = AnalysisParams.neighbours) -> list[Converted]:
     """Convert the CSV tables of a run's DEM/post to Parquet in place (the CSV removed once its Parquet is in
-    place); a table already in Parquet alone is left as it is."""
+    place); a table already in Parquet alone is left as it is. ``snapshots = "near-impacts"`` keeps of the
+    snapshots only what the analysis reads with up to ``neighbours`` candidates per leader (snapshots.Selection)."""
     post = Path(post)
     if not post.is_dir():
         raise InputError(f"{post}: no DEM/post folder of event tables")
+    if snapshots not in SNAPSHOTS_KEPT:
+        raise InputError(f"snapshots={snapshots!r} is not known; allowed: {', '.join(SNAPSHOTS_KEPT)}")
+    if neighbours < 1:
+        raise InputError(f"neighbours={neighbours!r} is out of range; allowed: >= 1")
+    select = metadata = None
+    if snapshots == "near-impacts" and (post / "snapshots.csv").is_file() and (post / "snapshots.csv").stat().st_size:
+        select, metadata = _near_impacts(post, neighbours)
     done = []
     for name, schema in TABLES.items():
         source, target = post / f"{name}.csv", post / f"{name}.parquet"
@@ -152,10 +177,30 @@ def to_parquet(post: Path | str, chunk_rows: int = CHUNK_ROWS) -> list[Converted
         size = source.stat().st_size
         if size == 0:
             continue
-        rows = _write(source, target, schema, chunk_rows, _parquet_writer)
+        if schema is SNAPSHOTS:
+            rows = _write(source, target, schema, chunk_rows, _parquet_writer, select, metadata)
+        else:
+            rows = _write(source, target, schema, chunk_rows, _parquet_writer)
         source.unlink()
         done.append(Converted(name, source, target, rows, size, target.stat().st_size))
     return done
+
+
+def _near_impacts(post: Path, neighbours: int):
+    """The chunk filter and the Parquet metadata of a snapshot table kept near the impacts."""
+    impacts = read_table(event_table_path(post, "impacts"), IMPACTS)
+    collisions, _ = read_optional_table(event_table_path(post, "collisions"), COLLISIONS)
+    recorded = open_snapshots(post / "snapshots.csv")
+    wall = select_wall(impacts)
+    frame_time = chosen_frames(recorded.times, wall["t_on"].to_numpy(dtype=float))
+    x = wall[["x", "y", "z"]].to_numpy(dtype=float)
+    ids = [impacts["id"].to_numpy(), recorded.ids]
+    if collisions is not None:
+        ids += [collisions["id_i"].to_numpy(), collisions["id_j"].to_numpy()]
+    selection = Selection(neighbours=neighbours, rows_recorded=recorded.rows,
+                          frame_spacing_s=snapshot_tolerance(recorded.times, None),
+                          particles_named=int(distinct(np.concatenate(ids)).size))
+    return (lambda chunk: chunk.loc[near_impacts(chunk, frame_time, x, neighbours)]), selection.metadata()
 
 
 def to_csv(post: Path | str, out: Path | str, chunk_rows: int = CHUNK_ROWS) -> list[Converted]:

@@ -19,6 +19,8 @@ RELEASE_MODES = ("layers", "feed")
 WET_MODELS = ("none", "lubrication")
 #: the forms of the event tables (erosion_post.readers.TABLE_FORMS, docs/event-tables.md)
 TABLE_FORMS = ("csv", "parquet")
+#: what the Parquet tables keep of the snapshots (erosion_post.table_forms.SNAPSHOTS_KEPT)
+SNAPSHOTS_KEPT = ("all", "near-impacts")
 #: largest DEM step as a fraction of the Rayleigh time (above 30 % a case is refused)
 MAX_RAYLEIGH_FRACTION = 0.3
 
@@ -100,6 +102,7 @@ class Recorders:
     snapshot_every: int = 10            # ... every N DEM steps (0: no snapshots)
     table_format: str = "csv"           # the event tables at the end of the coupled step: csv (as recorded) |
                                         # parquet (converted, docs/event-tables.md: a feed's tables)
+    snapshots_kept: str = "all"         # parquet: all | near-impacts (only the rows the analysis reads)
 
 
 @dataclass(frozen=True)
@@ -236,7 +239,11 @@ def parse_dem(raw: Mapping[str, Any], source: str = "case", geometry: Geometry |
         snapshot_distance=s.number("snapshot_distance", C.snapshot_distance, lo=0.0, hi=100.0, lo_open=False),
         snapshot_every=s.integer("snapshot_every", C.snapshot_every, lo=0, hi=10**9),
         table_format=s.choice("table_format", C.table_format, TABLE_FORMS),
+        snapshots_kept=s.choice("snapshots_kept", C.snapshots_kept, SNAPSHOTS_KEPT),
     )
+    if recorders.snapshots_kept != "all" and recorders.table_format != "parquet":
+        raise CaseError(f"{source}: recorders.snapshots_kept = {recorders.snapshots_kept!r} needs "
+                        f"recorders.table_format = \"parquet\" (it is {recorders.table_format!r}); allowed with csv: all")
 
     W = WetContacts()
     s = Section(source, "wet", table_of(raw, "wet", source), set(WetContacts.__dataclass_fields__))

@@ -230,7 +230,7 @@ def run_coupled(case: Case, run_dir: Path) -> dict:
     finish_vtk(dem, case.dem.dem.dt)
     if case.dem.recorders.table_format == "parquet":
         from erosion_post.table_forms import to_parquet
-        to_parquet(dem / "post")
+        to_parquet(dem / "post", snapshots=case.dem.recorders.snapshots_kept)
     summary = coupled_summary(run_dir)
     atomic_write_json(cfd / "coupled-summary.json", summary)
     return summary

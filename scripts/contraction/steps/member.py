@@ -87,7 +87,7 @@ def _marker_fields(path: Path) -> dict[str, str]:
 #: that a member done before they existed is not redone for them
 LATER_OPTIONS: dict[str, dict[str, object]] = {"coupling": {"added_mass": 0.0, "pressure_gradient": False,
                                                            "turbulent_dispersion": "none"},
-                                              "dem.recorders": {"table_format": "csv"}}
+                                              "dem.recorders": {"table_format": "csv", "snapshots_kept": "all"}}
 
 
 def step_reads(case: Case, step: str) -> dict[str, object]:
