@@ -8,6 +8,7 @@ measured in its own process (its wall time and peak resident memory):
   read whole, CSV       today's reader of a CSV table held in memory whole (the path before the streamed one)
   streamed, CSV         the analysis' reader: impacts whole, the snapshots a few frames at a time
   streamed, Parquet     the same from the Parquet tables
+  ... near impacts      the same from Parquet with the snapshots kept near the impacts (what the analysis reads)
   impacts only          the paper's case: the impacts alone, no snapshots (CSV and Parquet)
 
     .venv/bin/python bench/bench_post.py [--impacts 1000000] [--snapshots 10000000] [--out DIR]
@@ -103,16 +104,17 @@ def make_runs(args: argparse.Namespace) -> dict:
         write_csv(impacts, post / "impacts.csv")
         if with_snaps:
             write_csv(snaps, post / "snapshots.csv")
-    for source, target in (("csv", "parquet"), ("impacts-csv", "impacts-parquet")):
+    for source, target, kept in (("csv", "parquet", "all"), ("csv", "near", "near-impacts"),
+                                 ("impacts-csv", "impacts-parquet", "all")):
         shutil.copytree(out / source, out / target)
         t0 = time.perf_counter()
-        to_parquet(out / target / "DEM" / "post")
-        sizes[f"convert {source} s"] = time.perf_counter() - t0
-    for name in ("csv", "parquet"):
+        to_parquet(out / target / "DEM" / "post", snapshots=kept)
+        sizes[f"convert {target} s"] = time.perf_counter() - t0
+    for name in ("csv", "parquet", "near"):
         post = out / name / "DEM" / "post"
         sizes[name] = {p.name: p.stat().st_size for p in sorted(post.iterdir()) if p.is_file()}
     print(f"generated {len(impacts):,} impacts, {len(snaps):,} snapshot rows, {snaps['t'].nunique():,} snapshot "
-          f"times in {t_gen:.1f} s; converted to Parquet in {sizes['convert csv s']:.1f} s")
+          f"times in {t_gen:.1f} s; converted to Parquet in {sizes['convert parquet s']:.1f} s")
     return sizes
 
 
@@ -169,10 +171,11 @@ def main(argv: list[str] | None = None) -> int:
         "read whole, CSV": run_phase(args.out / "csv", "whole"),
         "streamed, CSV": run_phase(args.out / "csv", "streamed"),
         "streamed, Parquet": run_phase(args.out / "parquet", "streamed"),
+        "streamed, Parquet near impacts": run_phase(args.out / "near", "streamed"),
         "impacts only, CSV": run_phase(args.out / "impacts-csv", "streamed"),
         "impacts only, Parquet": run_phase(args.out / "impacts-parquet", "streamed"),
     }
-    new, alone = figures["streamed, Parquet"], figures["impacts only, Parquet"]
+    new, alone = figures["streamed, Parquet near impacts"], figures["impacts only, Parquet"]
     met = {"analysis": new["total_s"] <= ANALYSIS_TARGET_S, "memory": new["peak_mb"] <= MEMORY_TARGET_MB,
            "impacts only": alone["total_s"] <= IMPACTS_ONLY_TARGET_S}
     table = results_table(args, figures, sizes, met)
@@ -187,7 +190,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def results_table(args: argparse.Namespace, figures: dict, sizes: dict, met: dict) -> str:
-    csv_bytes, pq_bytes = sum(sizes["csv"].values()), sum(sizes["parquet"].values())
+    csv_bytes, pq_bytes, near_bytes = (sum(sizes[k].values()) for k in ("csv", "parquet", "near"))
     rows = [f"`bench/bench_post.py`: {args.impacts:,} synthetic reducing-wall impacts (every contact-phase column) "
             f"and {args.snapshots:,} snapshot rows, each figure in its own process, one core "
             "(`runs/bench-post/bench-post.json` has them all):", "",
@@ -195,9 +198,12 @@ def results_table(args: argparse.Namespace, figures: dict, sizes: dict, met: dic
     for name, f in figures.items():
         rows.append(f"| {name} | {f['read_s']:.2f} s | {f['total_s']:.2f} s | {f['peak_mb']:.0f} MB | {f['pairs']:,} |")
     word = (lambda ok: "met" if ok else "NOT met")
-    rows += ["", f"The tables: CSV {csv_bytes / 1e6:.0f} MB, Parquet {pq_bytes / 1e6:.0f} MB "
-                 f"({100 * pq_bytes / csv_bytes:.0f} % of the CSV bytes), converted in {sizes['convert csv s']:.1f} s.",
-             "", f"Targets: with snapshots from Parquet <= {ANALYSIS_TARGET_S:g} s {word(met['analysis'])}, "
+    rows += ["", f"The tables: CSV {csv_bytes / 1e6:.0f} MB; Parquet {pq_bytes / 1e6:.0f} MB "
+                 f"({100 * pq_bytes / csv_bytes:.0f} % of the CSV bytes, converted in {sizes['convert parquet s']:.1f} s); "
+                 f"Parquet with the snapshots kept near the impacts {near_bytes / 1e6:.0f} MB "
+                 f"({100 * near_bytes / csv_bytes:.1f} %, converted in {sizes['convert near s']:.1f} s).",
+             "", f"Targets (the new tables: Parquet, the snapshots kept near the impacts): with snapshots <= "
+                 f"{ANALYSIS_TARGET_S:g} s {word(met['analysis'])}, "
                  f"peak memory <= {MEMORY_TARGET_MB:.0f} MB {word(met['memory'])}; the impacts alone <= "
                  f"{IMPACTS_ONLY_TARGET_S:g} s {word(met['impacts only'])}."]
     return "\n".join(rows)

@@ -26,10 +26,11 @@ def test_bench_post_runs_on_todays_event_tables(tmp_path):
     assert "generated 2,000 impacts, 20,000 snapshot rows" in r.stdout
     report = json.loads((tmp_path / "bench" / "bench-post.json").read_text())
     figures = report["figures"]
-    assert set(figures) == {"read whole, CSV", "streamed, CSV", "streamed, Parquet", "impacts only, CSV",
-                            "impacts only, Parquet"}
+    assert set(figures) == {"read whole, CSV", "streamed, CSV", "streamed, Parquet", "streamed, Parquet near impacts",
+                            "impacts only, CSV", "impacts only, Parquet"}
     # every path pairs the same leaders; the impacts-only runs have no snapshots to pair with
-    assert {figures[k]["pairs"] for k in ("read whole, CSV", "streamed, CSV", "streamed, Parquet")} == {1000}
+    assert {figures[k]["pairs"] for k in ("read whole, CSV", "streamed, CSV", "streamed, Parquet",
+                                          "streamed, Parquet near impacts")} == {1000}
     assert figures["impacts only, Parquet"]["pairs"] == 0
     assert sum(report["sizes"]["parquet"].values()) < sum(report["sizes"]["csv"].values())
 
