@@ -37,13 +37,13 @@ from erosion_post.impact import (
     contact_force_hooke, contact_force_pressure, contact_time, crater_depth, crater_radius, loss_rate,
     rebound_ratio_normal, rebound_ratio_tangential, rebound_velocity_polynomial, sphere_mass,
 )
-from erosion_post.interference import REBOUND_MIN_FRACTION, InterferenceParams, Leaders, analyse_pairs_by_frames
+from erosion_post.interference import REBOUND_MIN_FRACTION, InterferenceParams, Leaders
 from erosion_post.outputs import OutputBatch
 from erosion_post.params import DEFAULT_CONCENTRATION, MAX_BINS, AnalysisParams
 from erosion_post.profiles import bin_count, bin_loss_rate, bin_mean, bin_sum
 from erosion_post.readers import COLLISIONS, IMPACTS, event_table_path, read_optional_table, read_table
 from erosion_post.run_config import RunConfig, read_run_config
-from erosion_post.snapshots import Snapshots, distinct, read_optional_snapshots
+from erosion_post.snapshots import Snapshots, analyse_pairs_by_frames, distinct, read_optional_snapshots
 from erosion_post.wall_loss import (
     erosion_map, particle_mass_flow, read_wall_mesh, sum_per_triangle, thickness_loss, triangle_areas,
 )

@@ -22,7 +22,9 @@ import pandas as pd
 from scipy.spatial import cKDTree
 
 from erosion_post import readers
-from erosion_post.interference import snapshot_at_or_before, snapshot_tolerance
+from erosion_post.errors import InputError
+from erosion_post.interference import (InterferenceParams, Leaders, analyse_pairs, snapshot_at_or_before,
+                                       snapshot_tolerance)
 from erosion_post.readers import SNAPSHOTS, check_keys, iter_table, read_table, row_locator
 
 
@@ -206,3 +208,40 @@ def read_optional_snapshots(path: Path | str, chunk_rows: int | None = None) -> 
     if snaps.rows == 0:
         return None, f"{path.name} has no rows"
     return snaps, None
+
+
+def analyse_pairs_by_frames(
+    leaders: Leaders, snapshots: Snapshots | None, follow_layer: str, params: InterferenceParams,
+    declared_interval: float | None = None,
+) -> tuple[pd.DataFrame, dict[str, float | int]]:
+    """analyse_pairs over a snapshot table read a few frames at a time: each leader is paired in the chunk that
+    holds its frame (the latest at or before its onset, within the tolerance, among all the table's times), so the
+    result is the whole table's and the memory that of one chunk."""
+    if snapshots is None:
+        return analyse_pairs(leaders, None, None, params, declared_interval)
+    if snapshots.selection is not None and params.neighbours > snapshots.selection.neighbours:
+        raise InputError(f"parameter neighbours={params.neighbours} is out of range for a snapshot table kept near "
+                         f"the impacts with {snapshots.selection.neighbours} neighbours; allowed: <= "
+                         f"{snapshots.selection.neighbours} (or convert the recorded CSV again with more)")
+    tol = params.snapshot_tolerance if params.snapshot_tolerance is not None else \
+        snapshots.tolerance(declared_interval)
+    params = dataclasses.replace(params, snapshot_tolerance=tol)
+    frame = snapshot_at_or_before(snapshots.times, leaders.t_on, tol)
+    frame_time = np.where(frame >= 0, snapshots.times[np.maximum(frame, 0)], np.nan)
+    pairs, stats = analyse_pairs(leaders, None, None, params, declared_interval)   # every leader without a pair
+    stats.update(with_snapshot=int((frame >= 0).sum()), with_partner=0, tolerance_s=tol)
+    parts = []
+    for chunk in snapshots.chunks():
+        t = chunk["t"].to_numpy(dtype=float)
+        sel = np.flatnonzero((frame_time >= t[0]) & (frame_time <= t[-1]))
+        if sel.size == 0:
+            continue
+        part, found = analyse_pairs(leaders.subset(sel), chunk, chunk["layer"].to_numpy() == follow_layer, params,
+                                    declared_interval)
+        stats["with_partner"] += found["with_partner"]
+        parts.append(part.set_axis(sel))
+    if not parts:
+        return pairs, stats
+    done = np.concatenate([p.index.to_numpy() for p in parts])
+    rest = pairs.drop(index=done)
+    return pd.concat([*parts, rest]).sort_index(), stats
