@@ -26,7 +26,10 @@ def atomic_write_text(path: Path, text: str) -> None:
 
 
 def atomic_write_json(path: Path, data: Any) -> None:
-    atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    """Strict JSON (non-finite numbers as null: erosion_post.outputs.strict_json_text), written whole."""
+    from erosion_post.outputs import strict_json_text
+
+    atomic_write_text(path, strict_json_text(data))
 
 
 def read_json_dict(path: Path) -> dict[str, Any]:

@@ -236,10 +236,22 @@ COMMANDS = {"analyze": cmd_analyze, "compare": cmd_compare, "figures": cmd_figur
             "export": cmd_export}
 
 
+def _once_each(run_dirs: Sequence[Path]) -> None:
+    """A run given twice would count twice (two repeats of one run): refused with its name."""
+    seen: dict[Path, Path] = {}
+    for run_dir in run_dirs:
+        key = Path(run_dir).resolve()
+        if key in seen:
+            raise InputError(f"RUN_DIR {run_dir}: given twice (as {seen[key]}); allowed: each run once")
+        seen[key] = Path(run_dir)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        if hasattr(args, "run_dirs"):
+            _once_each(args.run_dirs)
         return COMMANDS[args.command](args)
     except InputError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)

@@ -4,6 +4,7 @@ moved into place (os.replace) after all files of the batch were produced success
 from __future__ import annotations
 
 import json
+import math
 import os
 import tempfile
 from collections.abc import Callable, Iterable
@@ -33,7 +34,7 @@ class OutputBatch:
         self.add(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
 
     def add_json(self, path: Path, payload: object) -> None:
-        self.add_text(path, json.dumps(payload, indent=2, sort_keys=True, default=_json_default) + "\n")
+        self.add_text(path, strict_json_text(payload))
 
     def paths(self) -> list[Path]:
         return list(self.writers)
@@ -110,6 +111,25 @@ def _remove_if_empty(directory: Path) -> None:
         directory.rmdir()
     except OSError:
         pass
+
+
+def strict_values(value: object) -> object:
+    """``value`` with every number a JSON number: NaN and infinities (not JSON: strict parsers refuse the
+    ``NaN`` / ``Infinity`` Python writes) become null, numpy scalars and arrays plain Python."""
+    if isinstance(value, dict):
+        return {k: strict_values(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict_values(v) for v in value]
+    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
+        return strict_values(value.tolist())          # numpy scalar or array
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    return value
+
+
+def strict_json_text(payload: object) -> str:
+    """Strict JSON text of ``payload`` (strict_values), indented, keys sorted, with a final newline."""
+    return json.dumps(strict_values(payload), indent=2, sort_keys=True, default=_json_default, allow_nan=False) + "\n"
 
 
 def _json_default(value: object) -> object:

@@ -245,14 +245,24 @@ def _row_of(row: int) -> str:
     return f"row {row + 1}"
 
 
+#: the largest particle id a table may hold: 2^53 - 1, the last integer a double holds exactly (the CSV reader's
+#: numbers and the analysis' pair columns are doubles: two ids above it could read as one)
+MAX_ID = 2**53 - 1
+
+
 def _check_types(path: Path, frame: pd.DataFrame, schema: TableSchema, where) -> None:
-    """Integer ids (as int64 in place), known layer names."""
+    """Integer ids (as int64 in place) within 0 .. MAX_ID, known layer names."""
     for col in schema.ints:
         values = frame[col].to_numpy()
         if values.dtype.kind == "f":
             bad = np.flatnonzero(values != np.round(values))
             if bad.size:
                 raise InputError(f"{path}: {where(bad[0])}, column '{col}': {values[bad[0]]:g} is not an integer")
+        if col.startswith("id"):
+            bad = np.flatnonzero((values < 0) | (values > MAX_ID))
+            if bad.size:
+                raise InputError(f"{path}: {where(bad[0])}, column '{col}': particle id {values[bad[0]]:.17g} is out "
+                                 f"of range; allowed: 0 to 2^53 - 1 = {MAX_ID}")
         frame[col] = values.astype(np.int64)
     for col in schema.layers:
         ok = frame[col].isin(LAYERS).to_numpy()

@@ -11,6 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from erosion_post.errors import InputError
+from erosion_post.geometry import RadialBins
 from erosion_post.profiles import aggregate_repeats
 from erosion_post.run_config import RunConfig, read_run_config
 
@@ -55,13 +56,42 @@ class RunGroup:
         return pd.concat([r.impacts.assign(run=str(r.run_dir)) for r in self.runs], ignore_index=True)
 
 
-def _read_csv(path: Path) -> pd.DataFrame:
+def _read_csv(path: Path, rows: int | None = None) -> pd.DataFrame:
+    """An output of analyze, whole: a header, every line with its fields, a final newline and, when the summary
+    says how many, that many rows (a file cut at a line's end is no shorter table of the same run)."""
     if not path.is_file():
         raise InputError(f"{path}: not found (run 'erosion-post analyze' on this run first)")
+    data = path.read_bytes()
+    if not data.endswith(b"\n"):
+        last = data.count(b"\n") + 1
+        raise InputError(f"{path}: line {last}: truncated last line (file does not end with a newline; run "
+                         "'erosion-post analyze' again)")
+    lines = data.split(b"\n")[:-1]
+    width = lines[0].count(b",") if lines else 0
+    short = next((i for i, line in enumerate(lines) if line.count(b",") != width and b'"' not in line), None)
+    if short is not None:
+        raise InputError(f"{path}: line {short + 1}: {lines[short].count(b',') + 1} fields, the header has {width + 1} "
+                         "(run 'erosion-post analyze' again)")
     try:
-        return pd.read_csv(path)
+        frame = pd.read_csv(path)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise InputError(f"{path}: cannot read ({exc.__class__.__name__})") from None
+    if rows is not None and len(frame) != rows:
+        raise InputError(f"{path}: {len(frame)} rows, its summary.json says {rows} (a cut or stale file: run "
+                         "'erosion-post analyze' again)")
+    return frame
+
+
+def _expected_rows(summary: dict) -> tuple[int | None, int | None]:
+    """The rows of analysis/impacts.csv and profile.csv that summary.json implies (None where it does not say)."""
+    counts = summary.get("counts") if isinstance(summary.get("counts"), dict) else {}
+    impacts = counts.get("impacts_reducing_wall")
+    params = summary.get("parameters") if isinstance(summary.get("parameters"), dict) else {}
+    width, length = params.get("bin_width"), params.get("sample_length")
+    profile = None
+    if isinstance(width, (int, float)) and isinstance(length, (int, float)) and 0 < width <= length:
+        profile = RadialBins.uniform(width, length).count
+    return (impacts if isinstance(impacts, int) else None), profile
 
 
 def load_analysed(run_dir: Path | str) -> AnalysedRun:
@@ -74,9 +104,12 @@ def load_analysed(run_dir: Path | str) -> AnalysedRun:
         summary = json.loads(summary_path.read_text())
     except json.JSONDecodeError as exc:
         raise InputError(f"{summary_path}: line {exc.lineno}: invalid JSON") from None
+    if not isinstance(summary, dict):
+        raise InputError(f"{summary_path}: not a JSON object (run 'erosion-post analyze' again)")
+    n_impacts, n_bins = _expected_rows(summary)
     return AnalysedRun(
         run_dir=run_dir, config=read_run_config(run_dir / "run.json"),
-        impacts=_read_csv(out / "impacts.csv"), profile=_read_csv(out / "profile.csv"),
+        impacts=_read_csv(out / "impacts.csv", n_impacts), profile=_read_csv(out / "profile.csv", n_bins),
         profile_annulus=_read_csv(out / "profile_annulus.csv"), summary=summary,
     )
 

@@ -30,6 +30,8 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from erosion_post.outputs import strict_values
+
 from ..config.caseconfig import CaseError, parse_case, same_mesh
 from ..files import atomic_write_text, save_figure
 from ..results import publish as publish_results
@@ -386,7 +388,8 @@ def write_outputs(spec: ConvergenceSpec, out: Path, rows: list[dict[str, Any]], 
     atomic_write_text(out / "gci.csv", pd.DataFrame(gci).to_csv(index=False))
     profiles_figure(profiles, rows, out / "profiles.png")
     result["pictures"] = level_pictures(rows, out)
-    atomic_write_text(out / "convergence.json", json.dumps(result, indent=1, default=float) + "\n")
+    atomic_write_text(out / "convergence.json",
+                      json.dumps(strict_values(result), indent=1, default=float, allow_nan=False) + "\n")
     atomic_write_text(out / "convergence.md", markdown(result))
     return result
 

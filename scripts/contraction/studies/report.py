@@ -29,6 +29,8 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from erosion_post.outputs import strict_json_text
+
 from ..config.caseconfig import same_mesh
 from ..files import read_json_dict
 from ..steps.rundir import STEPS, marker_wall_time, member_state, read_status
@@ -122,8 +124,8 @@ def write_profiles(run_dirs: Sequence[Path], out: Path) -> list[dict[str, Any]]:
                           "files": [f"repeats_{g.slug}.csv", f"repeats_{g.slug}_annulus.csv"]})
     except InputError as exc:
         raise StudyError(f"profiles: {exc}") from None
-    (out / "repeats.json").write_text(json.dumps({"groups": index, "confidence": 0.95,
-                                                 "interval": REPEATS_INTERVAL}, indent=2) + "\n")
+    (out / "repeats.json").write_text(strict_json_text({"groups": index, "confidence": 0.95,
+                                                        "interval": REPEATS_INTERVAL}))
     return index
 
 
