@@ -277,6 +277,8 @@ def profiles_figure(profiles: Sequence[pd.DataFrame], rows: Sequence[Mapping[str
 
 
 def _fmt(v: Any) -> str:
+    if v is None:
+        return "nan"
     if isinstance(v, float):
         return "nan" if math.isnan(v) else f"{v:.4g}"
     return str(v)
@@ -324,7 +326,7 @@ def markdown(result: Mapping[str, Any]) -> str:
 
 def _g(v: Any, digits: int = 4) -> str:
     """A number for the results table; n/a where it is not defined (no observed order, no extrapolation)."""
-    return "n/a" if isinstance(v, float) and math.isnan(v) else f"{v:.{digits}g}"
+    return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}g}"
 
 
 def results_table(result: Mapping[str, Any]) -> str:
@@ -352,7 +354,8 @@ def results_table(result: Mapping[str, Any]) -> str:
               "phi_ext: extrapolated value; no order where the differences do not shrink with h):", ""]
     lines += md_table(["quantity", "finest", "p", "phi_ext", "GCI_fine21", "behaviour"],
                       [[SCALARS[g["quantity"]], _g(g["phi1"]), _g(g["order"], 2), _g(g["phi_ext"]),
-                        "n/a" if isinstance(g["gci_fine21"], float) and math.isnan(g["gci_fine21"])
+                        "n/a" if g["gci_fine21"] is None or (isinstance(g["gci_fine21"], float)
+                                                             and math.isnan(g["gci_fine21"]))
                         else f"{100 * float(g['gci_fine21']):.2g} %", g["behaviour"]] for g in result["gci"]])
     lines += ["", "Acceptance (relative differences):", ""]
     lines += md_table(["check", "difference", "tolerance", "within"],
