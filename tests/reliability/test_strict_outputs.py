@@ -77,3 +77,46 @@ def test_a_run_given_twice_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "given twice" in err and len(err.splitlines()) == 1
     assert not (run / "analysis").exists()
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-1e308"])
+def test_a_velocity_file_with_a_non_finite_or_absurd_velocity_is_refused(tmp_path, value):
+    from contraction.config.casefile import CaseError
+    from contraction.steps.dem import Particle, read_velocity_file
+
+    path = tmp_path / "v.txt"
+    path.write_text(f"# id vx vy vz\n1 0 0 1.5\n2 0 {value} 1.5\n")
+    particles = [Particle(1, "I", (0.0, 0.0, 0.1), (0.0, 0.0, 1.0)), Particle(2, "I", (0.0, 0.0, 0.1), (0.0, 0.0, 1.0))]
+    with pytest.raises(CaseError, match=r"v.txt: line 3: velocity .* m/s is out of range; allowed: finite components"):
+        read_velocity_file(path, particles)
+
+
+@pytest.mark.parametrize("text, what", [
+    ("L_mm,depth_um\n0.0005,3\n0.002,5\n0.005,7\n", "column 'L_mm' spans only 0 to 0.005"),      # L in metres
+    ("L_mm,depth_um\n0.5,3e-6\n2.0,5e-6\n5.0,7e-6\n", "column 'depth_um' reaches 7e-06"),     # depth in metres
+])
+def test_a_measured_profile_in_the_wrong_units_is_refused(tmp_path, capsys, text, what):
+    run = _run(tmp_path)
+    assert main(["analyze", str(run), "--quiet"]) == 0
+    measured = tmp_path / "measured.csv"
+    measured.write_text(text)
+    out = tmp_path / "claims"
+    assert main(["compare", str(run), "--out", str(out), "--measured", str(measured), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and what in err, err
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_a_re_analysis_without_the_stl_leaves_no_stale_erosion_map(tmp_path):
+    run = _run(tmp_path)
+    assert main(["analyze", str(run), "--quiet"]) == 0
+    vtk = run / "analysis" / "erosion_map.vtk"
+    assert vtk.is_file()
+    (run / "DEM" / "meshes" / "reducingWall.stl").unlink()
+    decoy = run / "analysis" / "my-notes.txt"            # the user's own file beside the outputs stays
+    decoy.write_text("mine\n")
+    assert main(["analyze", str(run), "--quiet"]) == 0
+    assert not vtk.exists()
+    assert decoy.read_text() == "mine\n"
+    summary = json.loads((run / "analysis" / "summary.json").read_text())
+    assert "erosion_map.vtk" not in summary["outputs"]

@@ -640,6 +640,9 @@ def output_batch(analysis: RunAnalysis) -> OutputBatch:
     if analysis.mesh is not None:
         mesh = analysis.mesh
         batch.add(out / "erosion_map.vtk", lambda tmp: meshio.write(str(tmp), mesh, file_format="vtk"))
+    for name in ("erosion_map.vtk", "contacts.csv"):
+        if out / name not in batch.writers:
+            batch.remove(out / name)        # an earlier analysis' file this one does not rewrite
     summary = dict(analysis.summary)
     summary["outputs"] = [str(p.name) for p in batch.paths()] + ["summary.json"]
     batch.add_json(out / "summary.json", summary)

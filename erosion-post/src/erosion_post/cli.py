@@ -186,8 +186,11 @@ def cmd_analyze(args: argparse.Namespace) -> int:
         for w in analysis.warnings:
             _warn(f"{run_dir}: {w}", args.quiet)
         analyses.append(analysis)
-        for path, writer in output_batch(analysis).writers.items():
+        produced = output_batch(analysis)
+        for path, writer in produced.writers.items():
             batch.add(path, writer)
+        for path in produced.removals:
+            batch.remove(path)
     if args.profiles is not None:
         groups: dict[tuple[str, float], list] = {}
         for an in analyses:

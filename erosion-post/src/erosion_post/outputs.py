@@ -23,9 +23,15 @@ class OutputBatch:
     """A set of output files that appear together or not at all."""
 
     writers: dict[Path, Writer] = field(default_factory=dict)
+    #: outputs of an earlier run of the command that this one does not produce: removed once the batch is in
+    #: place, so that no stale file passes for this run's (e.g. an erosion map without the STL now)
+    removals: list[Path] = field(default_factory=list)
 
     def add(self, path: Path, writer: Writer) -> None:
         self.writers[Path(path)] = writer
+
+    def remove(self, path: Path) -> None:
+        self.removals.append(Path(path))
 
     def add_csv(self, path: Path, frame: pd.DataFrame) -> None:
         self.add(path, lambda tmp: frame.to_csv(tmp, index=False, float_format="%.9g", lineterminator="\n"))
@@ -67,6 +73,9 @@ class OutputBatch:
             raise
         for tmp, target in temps:
             os.replace(tmp, target)
+        for stale in self.removals:
+            if stale not in self.writers:
+                stale.unlink(missing_ok=True)
         return [target for _, target in temps]
 
 

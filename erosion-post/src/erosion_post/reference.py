@@ -45,7 +45,27 @@ def read_measured_profile(path: Path | str) -> pd.DataFrame:
     bad = np.flatnonzero(frame["L_mm"].to_numpy() < 0)
     if bad.size:
         raise InputError(f"{path}: line {bad[0] + 2}, column 'L_mm': negative distance {frame['L_mm'].iloc[bad[0]]}")
+    # the units: L in mm across a sample of a few mm, the depth in um. A profile in metres (L <= 0.05, depths of
+    # 1e-5) would compare with nothing: refused with the units it needs
+    L, depth = frame["L_mm"].to_numpy(), frame["depth_um"].to_numpy()
+    if L.max() <= MEASURED_L_MIN_SPAN_MM:
+        raise InputError(f"{path}: column 'L_mm' spans only 0 to {L.max():g}: the distance from the inner edge in "
+                         f"mm is needed (a sample spans millimetres; allowed: a largest L_mm above "
+                         f"{MEASURED_L_MIN_SPAN_MM:g}); a profile in metres? multiply by 1000")
+    deepest = float(np.abs(depth).max())
+    if 0 < deepest < MEASURED_DEPTH_MIN_UM or deepest > MEASURED_DEPTH_MAX_UM:
+        raise InputError(f"{path}: column 'depth_um' reaches {deepest:g}: the erosion depth in um is "
+                         f"needed (allowed: a largest depth from {MEASURED_DEPTH_MIN_UM:g} to "
+                         f"{MEASURED_DEPTH_MAX_UM:g} um); a profile in metres or mm?")
     return frame.sort_values("L_mm", kind="stable").reset_index(drop=True)
+
+
+#: the units check of a measured profile: its largest L above this (mm: a profile in metres stays below 0.05)
+MEASURED_L_MIN_SPAN_MM = 0.05
+#: ... and its largest depth within these (um: the paper's samples lose 1 - 30 um; 1e-3 um is below any
+#: measurement, 1e5 um = 10 cm through any wall)
+MEASURED_DEPTH_MIN_UM = 1e-3
+MEASURED_DEPTH_MAX_UM = 1e5
 
 
 def within(kind: str, ours: float | None, lo: float, hi: float, rel_tol: float) -> bool | None:

@@ -153,6 +153,11 @@ def run_steps(case: Case) -> int:
     return max(1, int(math.ceil(t_end / spec.dem.dt)))
 
 
+#: the largest launch velocity component a velocity file may give (m/s): far above any liquid-driven particle,
+#: the event tables' own limit (erosion_post.readers.MAX_SPEED)
+MAX_LAUNCH_SPEED = 1.0e3
+
+
 def read_velocity_file(path: Path, particles: list[Particle]) -> list[Particle]:
     """Per-particle initial velocities "id vx vy vz" (one a line, '#' comments), e.g. sampled from the CFD."""
     if not path.is_file():
@@ -166,6 +171,9 @@ def read_velocity_file(path: Path, particles: list[Particle]) -> list[Particle]:
             pid, vx, vy, vz = int(words[0]), float(words[1]), float(words[2]), float(words[3])
         except (ValueError, IndexError):
             raise CaseError(f"{path}: line {no}: expected 'id vx vy vz'") from None
+        if not all(math.isfinite(v) and abs(v) <= MAX_LAUNCH_SPEED for v in (vx, vy, vz)):
+            raise CaseError(f"{path}: line {no}: velocity ({words[1]}, {words[2]}, {words[3]}) m/s is out of range; "
+                            f"allowed: finite components within {MAX_LAUNCH_SPEED:g} m/s")
         by_id[pid] = (vx, vy, vz)
     missing = [p.id for p in particles if p.id not in by_id]
     if missing:
