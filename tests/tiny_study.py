@@ -12,10 +12,12 @@ import json
 import subprocess
 import sys
 import time
+import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+import tomli_w
 
 from .conftest import DEFAULT_CASE, ROOT, require
 
@@ -37,6 +39,18 @@ def sweep_args(runs: Path, *extra: str) -> list[str]:
     for s in TINY_SET:
         args += ["--set", s]
     return args + list(extra)
+
+
+def good_member_copy(study_dir: Path, run_dir: Path, *, recorders: dict | None = None) -> Path:
+    """A new member directory ``run_dir`` with the case of the study's finished crosslinked member, its flow taken
+    from the study's cache (the same content key) instead of solved again; ``recorders`` changes that section."""
+    raw = tomllib.loads((study_dir / GOOD / "member.toml").read_text())
+    raw["run"]["flow_cache"] = str(study_dir / "flows")
+    if recorders:
+        raw.setdefault("recorders", {}).update(recorders)
+    run_dir.mkdir(parents=True)
+    (run_dir / "member.toml").write_text(tomli_w.dumps(raw))
+    return run_dir
 
 
 def tree_state(d: Path) -> dict[str, tuple[int, int]]:

@@ -7,15 +7,13 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import pandas as pd
 import pytest
-import tomli_w
 
 from ..conftest import ROOT
-from .conftest import GOOD
+from .conftest import GOOD, good_member_copy
 
 pytestmark = [pytest.mark.openfoam]
 
@@ -27,12 +25,8 @@ def _member(run_dir: Path) -> subprocess.CompletedProcess:
 
 def test_a_parquet_member_ends_with_its_tables_in_parquet_and_the_same_analysis(tiny_study, tmp_path):
     reference = tiny_study.study_dir / GOOD
-    run_dir = tmp_path / GOOD
-    run_dir.mkdir()
-    raw = tomllib.loads((reference / "member.toml").read_text())
-    raw["run"]["flow_cache"] = str(tiny_study.study_dir / "flows")
-    raw.setdefault("recorders", {}).update(table_format="parquet", snapshots_kept="near-impacts")
-    (run_dir / "member.toml").write_text(tomli_w.dumps(raw))
+    run_dir = good_member_copy(tiny_study.study_dir, tmp_path / GOOD,
+                               recorders={"table_format": "parquet", "snapshots_kept": "near-impacts"})
 
     first = _member(run_dir)
     assert first.returncode == 0, first.stdout[-2000:] + first.stderr[-2000:]

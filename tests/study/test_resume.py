@@ -8,16 +8,14 @@ import signal
 import subprocess
 import sys
 import time
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-import tomli_w
 
 from ..conftest import ROOT
-from .conftest import GOOD
+from .conftest import GOOD, good_member_copy
 
 pytestmark = [pytest.mark.openfoam]
 
@@ -52,12 +50,7 @@ def _table(path: Path) -> pd.DataFrame:
 
 def test_killed_member_resumes_to_the_same_impacts(tiny_study, tmp_path):
     reference = tiny_study.study_dir / GOOD
-    run_dir = tmp_path / GOOD
-    run_dir.mkdir()
-    # the reference's case, its flow taken from the tiny study's cache (the same content key) instead of solved again
-    raw = tomllib.loads((reference / "member.toml").read_text())
-    raw["run"]["flow_cache"] = str(tiny_study.study_dir / "flows")
-    (run_dir / "member.toml").write_text(tomli_w.dumps(raw))
+    run_dir = good_member_copy(tiny_study.study_dir, tmp_path / GOOD)
 
     log = open(tmp_path / "first.log", "w")
     proc = subprocess.Popen(_member(run_dir), cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,

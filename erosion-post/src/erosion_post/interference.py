@@ -128,6 +128,19 @@ def snapshot_at_or_before(times: np.ndarray, t_on: np.ndarray, tolerance: float)
     return np.where(ok, idx, -1)
 
 
+def nearest_in_frames(points: np.ndarray, point_frames: np.ndarray, queries: np.ndarray, query_frames: np.ndarray,
+                      k: int) -> np.ndarray:
+    """Positions into ``points`` of the ``k`` nearest to each query among the points of the query's own frame,
+    shape (queries, min(k, points)), ``len(points)`` where a frame has fewer: a KD-tree over the positions with the
+    frame index as a fourth coordinate far larger than the domain, so that neighbours never mix frames."""
+    extent = float(np.ptp(np.vstack([points, queries]), axis=0).max()) + 1.0
+    scale = 10.0 * extent
+    tree = cKDTree(np.column_stack([points, point_frames * scale]))
+    k = min(k, len(points))
+    _, pos = tree.query(np.column_stack([queries, query_frames * scale]), k=k, distance_upper_bound=0.5 * scale)
+    return np.asarray(pos).reshape(len(queries), k)
+
+
 def find_followers(
     leaders: Leaders, frame_of_leader: np.ndarray, snap: pd.DataFrame, frame_of_snap: np.ndarray,
     candidate: np.ndarray, lag: np.ndarray, neighbours: int,
@@ -145,13 +158,8 @@ def find_followers(
         return result
     xyz = snap[["x", "y", "z"]].to_numpy(dtype=float)
     vel = snap[["vx", "vy", "vz"]].to_numpy(dtype=float)
-    extent = float(np.ptp(np.vstack([xyz[cand_rows], leaders.x[active]]), axis=0).max()) + 1.0
-    scale = 10.0 * extent
-    tree = cKDTree(np.column_stack([xyz[cand_rows], frame_of_snap[cand_rows] * scale]))
-    k = min(neighbours, cand_rows.size)
-    query = np.column_stack([leaders.x[active], frame_of_leader[active] * scale])
-    _, pos = tree.query(query, k=k, distance_upper_bound=0.5 * scale)  # never leave the snapshot
-    pos = pos.reshape(active.size, k)
+    pos = nearest_in_frames(xyz[cand_rows], frame_of_snap[cand_rows], leaders.x[active], frame_of_leader[active],
+                            neighbours)
     lead, slot = np.nonzero(pos < cand_rows.size)  # only the candidates the tree returned
     rows = cand_rows[pos[lead, slot]]
     leader = active[lead]

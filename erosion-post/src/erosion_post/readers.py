@@ -273,11 +273,9 @@ def _check_types(path: Path, frame: pd.DataFrame, schema: TableSchema, where) ->
             )
 
 
-def _read_parquet(path: Path, schema: TableSchema, columns: list[str] | None = None) -> pd.DataFrame:
+def _read_parquet(path: Path, schema: TableSchema) -> pd.DataFrame:
     """A Parquet table as a frame, its required columns checked by name and kind (numbers, text)."""
-    handle = _parquet_file(path, schema)
-    table = handle.read(columns=columns)
-    return _parquet_frame(path, table, schema)
+    return _parquet_frame(path, _parquet_file(path, schema).read(), schema)
 
 
 def _parquet_file(path: Path, schema: TableSchema):

@@ -19,12 +19,11 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy.spatial import cKDTree
 
 from erosion_post import readers
 from erosion_post.errors import InputError
-from erosion_post.interference import (InterferenceParams, Leaders, analyse_pairs, snapshot_at_or_before,
-                                       snapshot_tolerance)
+from erosion_post.interference import (InterferenceParams, Leaders, analyse_pairs, nearest_in_frames,
+                                       snapshot_at_or_before, snapshot_tolerance)
 from erosion_post.readers import SNAPSHOTS, check_keys, iter_table, read_table, row_locator
 
 
@@ -59,11 +58,6 @@ class Snapshots:
     def chunks(self) -> Iterator[pd.DataFrame]:
         """The table in time order, in chunks of whole frames."""
         return self._chunks()
-
-    def frame(self) -> pd.DataFrame:
-        """The whole table in memory (small tables, tests and figures)."""
-        parts = list(self.chunks())
-        return pd.concat(parts) if parts else pd.DataFrame(columns=list(SNAPSHOTS.columns))
 
 
 @dataclass(frozen=True)
@@ -121,14 +115,9 @@ def near_impacts(chunk: pd.DataFrame, frame_time: np.ndarray, x: np.ndarray, nei
     sel, frame_of_impact = sel[present], frame_of_impact[present]
     xyz = chunk[["x", "y", "z"]].to_numpy(dtype=float)
     layers = chunk["layer"].to_numpy()
-    extent = float(np.ptp(np.vstack([xyz, x[sel]]), axis=0).max()) + 1.0
-    scale = 10.0 * extent
     for layer in distinct(layers.astype(str)):
         rows = np.flatnonzero(layers == layer)
-        tree = cKDTree(np.column_stack([xyz[rows], frame_of_row[rows] * scale]))
-        k = min(neighbours + 1, rows.size)
-        _, pos = tree.query(np.column_stack([x[sel], frame_of_impact * scale]), k=k, distance_upper_bound=0.5 * scale)
-        pos = np.asarray(pos).reshape(sel.size, k)
+        pos = nearest_in_frames(xyz[rows], frame_of_row[rows], x[sel], frame_of_impact, neighbours + 1)
         keep[rows[pos[pos < rows.size]]] = True
     return keep
 
